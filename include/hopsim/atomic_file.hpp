@@ -1,0 +1,34 @@
+// An output file that appears whole or not at all: written under a temporary
+// name beside the target and renamed on commit. A target that exists and is
+// not a regular file (a pipe, /dev/stdout, /dev/full) is written directly.
+#pragma once
+
+#include <cstdio>
+#include <string>
+
+namespace hopsim {
+
+class AtomicOutputFile {
+ public:
+  explicit AtomicOutputFile(std::string path);  // throws EnvironmentError naming the path
+  ~AtomicOutputFile();                          // removes the temporary unless committed
+  AtomicOutputFile(const AtomicOutputFile&) = delete;
+  AtomicOutputFile& operator=(const AtomicOutputFile&) = delete;
+
+  std::FILE* stream() { return stream_; }
+  const std::string& path() const { return path_; }
+  void commit();  // flush, close, rename; throws EnvironmentError (e.g. disk full)
+  // Closes and keeps what was written so far under the final name (an interrupted run's log).
+  void commit_partial() noexcept;
+
+ private:
+  std::string path_;
+  std::string temporary_;
+  std::FILE* stream_ = nullptr;
+  bool direct_ = false;
+};
+
+// Writes text to path atomically (JSON summaries, tables).
+void write_file_atomically(const std::string& path, const std::string& text);
+
+}  // namespace hopsim

@@ -1,0 +1,39 @@
+// Raibert's hopping laws (thesis chapter 2) as pure functions: no ODE, no
+// state, so each is unit-tested on hand-computed cases.
+#pragma once
+
+#include "hopsim/contact_phase.hpp"
+
+namespace hopsim {
+
+// Desired velocity toward a target position, per axis:
+// v_des = clamp(P_des - p, -v_max, v_max).
+double desired_velocity_toward(double target_position, double position, double max_speed);
+
+// A commanded speed limited to +-v_max.
+double limit_speed(double commanded_speed, double max_speed);
+
+// Eq. 2.1: where the foot should land, relative to the hip, along one axis.
+// p_des = Tg*v/2 + k6*(v - v_des).
+double foot_placement(double ground_time, double velocity, double velocity_desired, double k6);
+
+// Eq. 2.2 as the reference codes it: theta_des = body_angle - asin(p_des/r),
+// with asin's angle clamped to [body_angle - max, body_angle + max] so the
+// target stays inside the hip's +-max stops.
+double touchdown_leg_angle(double foot_placement, double radius, double body_angle,
+                           double max_leg_angle);
+
+// Eq. 2.3: PD servo of the hip in flight, -k1*(theta - theta_des) - k2*omega.
+double leg_servo_torque(double leg_angle, double leg_angle_desired, double leg_rate, double k1,
+                        double k2);
+
+// Eq. 2.4: stance attitude torque, k3*angle + k4*rate + k5*v.
+double stance_attitude_torque(double body_angle, double body_rate, double velocity, double k3,
+                              double k4, double k5);
+
+// Eq. 2.5 as coded (SPEC section 3): ks*l_s in flight and while compressing,
+// ks*(l_s + offset) while the slider extends in stance.
+double monopod_thrust(Phase phase, double slider_position, double slider_velocity, double ks,
+                      double offset);
+
+}  // namespace hopsim

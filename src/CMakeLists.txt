@@ -1,0 +1,40 @@
+# Core library: specs, filters, estimation, laws, model, simulation, telemetry.
+add_library(hopsim_core STATIC
+  robot_spec.cpp
+  filters.cpp
+  euler_angles.cpp
+  contact_phase.cpp
+  estimator.cpp
+  raibert_laws.cpp
+  model.cpp
+  controller.cpp
+  monopod_controller.cpp
+  simulation.cpp
+  run_statistics.cpp
+  telemetry.cpp
+  summary.cpp
+  robot_scene.cpp
+  ode_runtime.cpp
+  data_paths.cpp
+  atomic_file.cpp
+)
+target_include_directories(hopsim_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_compile_definitions(hopsim_core PRIVATE HOPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(hopsim_core PUBLIC PkgConfig::ODE PkgConfig::TOMLPP Threads::Threads)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/frame_recorder.cpp) # TEMP until the renderer lands
+# Rendering: scene -> pixels -> PNG/MP4. Knows nothing of ODE.
+add_library(hopsim_render STATIC
+  offscreen_context.cpp
+  renderer.cpp
+  png_image.cpp
+  frame_writer.cpp
+  frame_recorder.cpp
+)
+target_include_directories(hopsim_render PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_compile_definitions(hopsim_render PRIVATE HOPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(hopsim_render PUBLIC PkgConfig::OSMESA PNG::PNG Threads::Threads)
+endif() # TEMP
+
+add_subdirectory(apps)
+add_subdirectory(tools)

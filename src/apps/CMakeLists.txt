@@ -1,0 +1,7 @@
+# What every robot executable shares: options, outputs, the run loop.
+add_library(hopsim_app STATIC robot_program.cpp)
+target_include_directories(hopsim_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hopsim_app PUBLIC hopsim_core CLI11::CLI11)
+
+add_executable(monopod monopod.cpp)
+target_link_libraries(monopod PRIVATE hopsim_app)

@@ -1,0 +1,250 @@
+#include "robot_program.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <random>
+#include <sstream>
+
+#include "hopsim/atomic_file.hpp"
+#include "hopsim/data_paths.hpp"
+#include "hopsim/errors.hpp"
+#include "hopsim/robot_spec.hpp"
+#include "hopsim/run_statistics.hpp"
+#include "hopsim/simulation.hpp"
+#include "hopsim/summary.hpp"
+#include "hopsim/telemetry.hpp"
+
+namespace hopsim {
+
+namespace {
+
+// The one piece of process state: which signal asked the run to stop. A
+// signal handler can do nothing else safely; the run loop polls it.
+volatile std::sig_atomic_t stop_signal = 0;
+extern "C" void request_stop(int signal_number) { stop_signal = signal_number; }
+
+struct Options {
+  int dim = 0;
+  std::string gait;
+  std::string robot_file;
+  double duration = 10;
+  std::optional<double> speed;
+  std::vector<double> velocity;
+  std::vector<double> target;
+  std::vector<std::string> sets;
+  std::string csv_path;
+  std::string summary_json_path;
+  std::optional<unsigned long> perturb_seed;
+  double perturb_amplitude = 0.01;
+  bool list_columns = false;
+  bool quiet = false;
+};
+
+std::string join(const std::vector<std::string>& values) {
+  std::string out;
+  for (const auto& v : values) out += (out.empty() ? "" : "|") + v;
+  return out;
+}
+
+std::string show(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
+// Uniform in [-1, 1) from 53 random bits: the same on every platform.
+double symmetric_unit(std::mt19937_64& rng) {
+  return static_cast<double>(rng() >> 11) * 0x1.0p-53 * 2 - 1;
+}
+
+InitialConditions initial_conditions(const Options& o, int dim) {
+  InitialConditions initial;
+  if (!o.perturb_seed) return initial;
+  std::mt19937_64 rng(*o.perturb_seed);
+  if (dim == 2) {
+    initial.body_angular_velocity[1] = o.perturb_amplitude * symmetric_unit(rng);  // pitch only: planar
+  } else {
+    for (double& w : initial.body_angular_velocity) w = o.perturb_amplitude * symmetric_unit(rng);
+  }
+  return initial;
+}
+
+MotionCommand motion_command(const Options& o, const RobotSpec& spec) {
+  MotionCommand command;
+  const double v_max = spec.controller.max_speed;
+  auto check_speed = [&](const char* option, double v) {
+    if (!std::isfinite(v) || std::abs(v) > v_max)
+      throw InputError(std::string(option) + " " + show(v) + ": must be within [-" + show(v_max) + ", " + show(v_max) +
+                       "] m/s (controller.max_speed of " + spec.source + ")");
+  };
+  if (!o.target.empty()) {
+    if (o.speed || !o.velocity.empty()) throw InputError("--target: give either --target or --speed/--velocity, not both");
+    if (o.target.size() != 2 || !std::isfinite(o.target[0]) || !std::isfinite(o.target[1]))
+      throw InputError("--target: expected X,Y in m (two finite numbers)");
+    command.mode = MotionCommand::Mode::Target;
+    command.target = {o.target[0], o.target[1]};
+    return command;
+  }
+  if (!o.velocity.empty()) {
+    if (spec.dim != 3) throw InputError("--velocity: only for 3D robots (use --speed in 2D)");
+    if (o.speed) throw InputError("--velocity: give either --speed or --velocity, not both");
+    if (o.velocity.size() != 2) throw InputError("--velocity: expected VX,VY in m/s");
+    check_speed("--velocity", o.velocity[0]);
+    check_speed("--velocity", o.velocity[1]);
+    command.velocity = {o.velocity[0], o.velocity[1]};
+    return command;
+  }
+  double speed = o.speed.value_or(v_max);
+  check_speed("--speed", speed);
+  command.velocity = {speed, 0};
+  return command;
+}
+
+void list_columns(int leg_count) {
+  for (const auto& column : telemetry_columns(leg_count))
+    std::printf("%-24s %-6s %s\n", column.name.c_str(), column.unit.c_str(), column.meaning.c_str());
+}
+
+// Every observer of a run, in one pass per step.
+class Observers final : public StepObserver {
+ public:
+  void add(StepObserver* observer) { observers_.push_back(observer); }
+  void on_step(const Simulation& sim) override {
+    for (StepObserver* o : observers_) o->on_step(sim);
+  }
+
+ private:
+  std::vector<StepObserver*> observers_;
+};
+
+int run(const RobotProgram& program, const Options& o) {
+  const std::string robot_path =
+      o.robot_file.empty() ? robot_file_path(program.robot_file(o.dim, o.gait)) : o.robot_file;
+  std::vector<Override> overrides;
+  for (const auto& s : o.sets) overrides.push_back(parse_override(s));
+  const RobotSpec spec = load_robot_spec(robot_path, overrides);
+  if (spec.dim != o.dim && o.robot_file.empty())
+    throw InputError(robot_path + ": robot.dim is " + std::to_string(spec.dim) + " but --dim is " + std::to_string(o.dim));
+  if (o.list_columns) {
+    list_columns(spec.leg_count());
+    return kExitOk;
+  }
+  if (!std::isfinite(o.duration) || o.duration <= 0 || o.duration > 1e6)
+    throw InputError("--duration " + show(o.duration) + ": must be in (0, 1e6] s");
+  if (!std::isfinite(o.perturb_amplitude) || o.perturb_amplitude < 0 || o.perturb_amplitude > 10)
+    throw InputError("--perturb-amplitude " + show(o.perturb_amplitude) + ": must be in [0, 10] rad/s");
+  const MotionCommand command = motion_command(o, spec);
+
+  // Inputs are valid: only now create outputs.
+  std::unique_ptr<AtomicOutputFile> csv;
+  std::unique_ptr<TelemetryWriter> telemetry;
+  if (!o.csv_path.empty()) {
+    csv = std::make_unique<AtomicOutputFile>(o.csv_path);
+    telemetry = std::make_unique<TelemetryWriter>(csv->stream(), spec.leg_count());
+  }
+
+  Simulation sim(spec, command, initial_conditions(o, spec.dim));
+  RunStatistics statistics(o.duration / 2, spec.leg_count());
+  Observers observers;
+  observers.add(&statistics);
+  if (telemetry) observers.add(telemetry.get());
+
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
+  const long total_steps = std::lround(o.duration / spec.sim.step);
+  const auto start = std::chrono::steady_clock::now();
+  while (sim.steps() < total_steps && !stop_signal) {
+    if (!sim.step(&observers)) break;
+  }
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  if (stop_signal) {
+    const int code = 128 + stop_signal;
+    if (csv) csv->commit_partial();  // every row written so far is whole
+    std::fprintf(stderr, "%s: interrupted at t = %.3f s; outputs closed\n", program.name.c_str(), sim.time());
+    return code;
+  }
+
+  RunReport report;
+  report.spec = &spec;
+  if (!program.gaits.empty()) report.gait = o.gait;
+  report.duration_s = o.duration;
+  report.steps = sim.steps();
+  report.fall = sim.fall();
+  report.metrics = statistics.metrics();
+  report.controller_counts = sim.controller().summary_counts();
+  report.wall_s = wall_s;
+  Summary summary = make_summary(report);
+  if (o.perturb_seed) summary.set("perturb_seed", static_cast<long>(*o.perturb_seed));
+
+  if (csv) csv->commit();
+  if (!o.summary_json_path.empty()) write_file_atomically(o.summary_json_path, summary_json(summary));
+  if (!o.quiet) std::fputs(summary_text(summary).c_str(), stdout);
+  return kExitOk;
+}
+
+}  // namespace
+
+int run_robot_program(const RobotProgram& program, int argc, char** argv) {
+  CLI::App app(program.description, program.name);
+  app.get_formatter()->column_width(34);
+  Options o;
+  o.dim = program.dims.front();
+  if (!program.gaits.empty()) o.gait = program.gaits.front();
+
+  if (program.dims.size() > 1)
+    app.add_option("--dim", o.dim, "2 (planar) or 3 (default " + std::to_string(o.dim) + ")")
+        ->check(CLI::IsMember(program.dims));
+  if (!program.gaits.empty())
+    app.add_option("--gait", o.gait, join(program.gaits) + " (default " + o.gait + ")" + program.gait_note)
+        ->check(CLI::IsMember(program.gaits));
+  app.add_option("--robot", o.robot_file, "robot file (default robots/" + program.robot_file(o.dim, o.gait) +
+                                              " for the chosen --dim" + std::string(program.gaits.empty() ? "" : "/--gait") + ")");
+  app.add_option("--duration", o.duration, "simulated seconds (default 10)");
+  app.add_option("--speed", o.speed, "forward speed command in m/s (default: the file's controller.max_speed)");
+  app.add_option("--velocity", o.velocity, "3D only: velocity command VX,VY in m/s")->delimiter(',')->expected(2);
+  app.add_option("--target", o.target, "run to the point X,Y (m) instead of at a speed")->delimiter(',')->expected(2);
+  app.add_option("--set", o.sets, "override a robot-file key, KEY=VALUE (repeatable), e.g. controller.ks=2600")
+      ->take_all();
+  app.add_option("--csv", o.csv_path, "write per-step telemetry to this CSV file (columns: --list-columns)");
+  app.add_option("--summary-json", o.summary_json_path, "write the run summary as JSON to this file");
+  app.add_option("--perturb-seed", o.perturb_seed,
+                 "perturb the initial body rates with this seed (2D: pitch rate only)");
+  app.add_option("--perturb-amplitude", o.perturb_amplitude, "perturbation amplitude in rad/s (default 0.01)");
+  app.add_flag("--list-columns", o.list_columns, "print the telemetry columns (name, unit, meaning) and exit");
+  app.add_flag("--quiet", o.quiet, "print no summary");
+  app.footer(
+      "Exit codes: 0 the run completed (fallen or not), 1 the environment failed (e.g. an output "
+      "cannot be written), 2 bad input, 130/143 interrupted by SIGINT/SIGTERM.");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    std::cout << app.help();
+    return kExitOk;
+  } catch (const CLI::ParseError& e) {
+    std::string message = e.what();
+    std::fprintf(stderr, "%s: %s (see --help)\n", program.name.c_str(), message.c_str());
+    return kExitInput;
+  }
+  try {
+    return run(program, o);
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "%s: %s\n", program.name.c_str(), e.what());
+    return kExitInput;
+  } catch (const EnvironmentError& e) {
+    std::fprintf(stderr, "%s: %s\n", program.name.c_str(), e.what());
+    return kExitEnvironment;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: internal error: %s\n", program.name.c_str(), e.what());
+    return kExitEnvironment;
+  }
+}
+
+}  // namespace hopsim

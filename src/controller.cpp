@@ -1,0 +1,24 @@
+#include "hopsim/controller.hpp"
+
+#include "hopsim/errors.hpp"
+#include "hopsim/monopod_controller.hpp"
+#include "hopsim/raibert_laws.hpp"
+
+namespace hopsim {
+
+std::array<double, 2> MotionCommand::desired_velocity(const Vec3& body_position, double max_speed) const {
+  if (mode == Mode::Target)
+    return {desired_velocity_toward(target[0], body_position[0], max_speed),
+            desired_velocity_toward(target[1], body_position[1], max_speed)};
+  return {limit_speed(velocity[0], max_speed), limit_speed(velocity[1], max_speed)};
+}
+
+std::unique_ptr<Controller> make_controller(const RobotSpec& spec, const MotionCommand& command) {
+  switch (spec.kind) {
+    case RobotKind::Monopod: return std::make_unique<MonopodController>(spec, command);
+    default: break;
+  }
+  throw InputError(spec.source + ": robot.kind: no controller for a " + to_string(spec.kind) + " yet");
+}
+
+}  // namespace hopsim
