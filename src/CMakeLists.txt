@@ -17,6 +17,7 @@ add_library(hopsim_core STATIC
   ode_runtime.cpp
   data_paths.cpp
   atomic_file.cpp
+  run.cpp
 )
 target_include_directories(hopsim_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_compile_definitions(hopsim_core PRIVATE HOPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -13,7 +13,9 @@ std::array<double, 2> MotionCommand::desired_velocity(const Vec3& body_position,
   return {limit_speed(velocity[0], max_speed), limit_speed(velocity[1], max_speed)};
 }
 
-std::unique_ptr<Controller> make_controller(const RobotSpec& spec, const MotionCommand& command) {
+std::unique_ptr<Controller> make_controller(const RobotSpec& spec, const MotionCommand& command,
+                                            const std::string& gait) {
+  static_cast<void>(gait);
   switch (spec.kind) {
     case RobotKind::Monopod: return std::make_unique<MonopodController>(spec, command);
     default: break;

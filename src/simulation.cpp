@@ -15,11 +15,12 @@ constexpr double kMaxHeight = 20;  // m
 bool finite(const Vec3& v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
 }  // namespace
 
-Simulation::Simulation(const RobotSpec& spec, const MotionCommand& command, const InitialConditions& initial)
+Simulation::Simulation(const RobotSpec& spec, const MotionCommand& command, const InitialConditions& initial,
+                       const std::string& gait)
     : spec_(spec),
       model_(spec_, initial),
       estimator_(spec_),
-      controller_(make_controller(spec_, command)) {}
+      controller_(make_controller(spec_, command, gait)) {}
 
 bool Simulation::step(StepObserver* observer) {
   if (fall_.fell) return false;

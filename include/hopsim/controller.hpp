@@ -34,6 +34,8 @@ class Controller {
   virtual SummaryCounts summary_counts() const { return {}; }
 };
 
-std::unique_ptr<Controller> make_controller(const RobotSpec& spec, const MotionCommand& command);
+// The controller for the spec's robot kind (and, for the quadruped, gait).
+std::unique_ptr<Controller> make_controller(const RobotSpec& spec, const MotionCommand& command,
+                                            const std::string& gait = "");
 
 }  // namespace hopsim

@@ -29,7 +29,9 @@ class StepObserver {
 
 class Simulation {
  public:
-  Simulation(const RobotSpec& spec, const MotionCommand& command, const InitialConditions& initial = {});
+  // gait: the quadruped's (trot, pace, bound); empty for the other robots.
+  Simulation(const RobotSpec& spec, const MotionCommand& command, const InitialConditions& initial = {},
+             const std::string& gait = "");
 
   // Senses at t, controls, shows the observer the state at t, then integrates
   // to t + step. Returns false (and integrates nothing) once the robot has fallen.

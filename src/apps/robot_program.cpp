@@ -2,22 +2,19 @@
 
 #include <CLI/CLI.hpp>
 
-#include <chrono>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <memory>
 #include <optional>
-#include <random>
 #include <sstream>
 
 #include "hopsim/atomic_file.hpp"
 #include "hopsim/data_paths.hpp"
 #include "hopsim/errors.hpp"
 #include "hopsim/robot_spec.hpp"
-#include "hopsim/run_statistics.hpp"
-#include "hopsim/simulation.hpp"
+#include "hopsim/run.hpp"
 #include "hopsim/summary.hpp"
 #include "hopsim/telemetry.hpp"
 
@@ -59,23 +56,6 @@ std::string show(double v) {
   return out.str();
 }
 
-// Uniform in [-1, 1) from 53 random bits: the same on every platform.
-double symmetric_unit(std::mt19937_64& rng) {
-  return static_cast<double>(rng() >> 11) * 0x1.0p-53 * 2 - 1;
-}
-
-InitialConditions initial_conditions(const Options& o, int dim) {
-  InitialConditions initial;
-  if (!o.perturb_seed) return initial;
-  std::mt19937_64 rng(*o.perturb_seed);
-  if (dim == 2) {
-    initial.body_angular_velocity[1] = o.perturb_amplitude * symmetric_unit(rng);  // pitch only: planar
-  } else {
-    for (double& w : initial.body_angular_velocity) w = o.perturb_amplitude * symmetric_unit(rng);
-  }
-  return initial;
-}
-
 MotionCommand motion_command(const Options& o, const RobotSpec& spec) {
   MotionCommand command;
   const double v_max = spec.controller.max_speed;
@@ -112,18 +92,6 @@ void list_columns(int leg_count) {
     std::printf("%-24s %-6s %s\n", column.name.c_str(), column.unit.c_str(), column.meaning.c_str());
 }
 
-// Every observer of a run, in one pass per step.
-class Observers final : public StepObserver {
- public:
-  void add(StepObserver* observer) { observers_.push_back(observer); }
-  void on_step(const Simulation& sim) override {
-    for (StepObserver* o : observers_) o->on_step(sim);
-  }
-
- private:
-  std::vector<StepObserver*> observers_;
-};
-
 int run(const RobotProgram& program, const Options& o) {
   const std::string robot_path =
       o.robot_file.empty() ? robot_file_path(program.robot_file(o.dim, o.gait)) : o.robot_file;
@@ -150,38 +118,21 @@ int run(const RobotProgram& program, const Options& o) {
     telemetry = std::make_unique<TelemetryWriter>(csv->stream(), spec.leg_count());
   }
 
-  Simulation sim(spec, command, initial_conditions(o, spec.dim));
-  RunStatistics statistics(o.duration / 2, spec.leg_count());
-  Observers observers;
-  observers.add(&statistics);
-  if (telemetry) observers.add(telemetry.get());
+  RunRequest request;
+  request.command = command;
+  if (o.perturb_seed) request.initial = perturbed_start(spec.dim, *o.perturb_seed, o.perturb_amplitude);
+  if (!program.gaits.empty()) request.gait = o.gait;
+  request.duration_s = o.duration;
 
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
-  const long total_steps = std::lround(o.duration / spec.sim.step);
-  const auto start = std::chrono::steady_clock::now();
-  while (sim.steps() < total_steps && !stop_signal) {
-    if (!sim.step(&observers)) break;
-  }
-  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-
-  if (stop_signal) {
-    const int code = 128 + stop_signal;
+  RunOutcome outcome = run_simulation(spec, request, telemetry.get(), &stop_signal);
+  if (outcome.interrupted) {
     if (csv) csv->commit_partial();  // every row written so far is whole
-    std::fprintf(stderr, "%s: interrupted at t = %.3f s; outputs closed\n", program.name.c_str(), sim.time());
-    return code;
+    std::fprintf(stderr, "%s: interrupted at t = %.3f s; outputs closed\n", program.name.c_str(), outcome.simulated_s);
+    return 128 + stop_signal;
   }
-
-  RunReport report;
-  report.spec = &spec;
-  if (!program.gaits.empty()) report.gait = o.gait;
-  report.duration_s = o.duration;
-  report.steps = sim.steps();
-  report.fall = sim.fall();
-  report.metrics = statistics.metrics();
-  report.controller_counts = sim.controller().summary_counts();
-  report.wall_s = wall_s;
-  Summary summary = make_summary(report);
+  Summary& summary = outcome.summary;
   if (o.perturb_seed) summary.set("perturb_seed", static_cast<long>(*o.perturb_seed));
 
   if (csv) csv->commit();
