@@ -1,2 +1,29 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+
+# Shared by every test: the shipped robot files and the built executables.
+add_library(hopsim_test_support INTERFACE)
+target_include_directories(hopsim_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_compile_definitions(hopsim_test_support INTERFACE
+  HOPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  HOPSIM_BINARY_DIR="${CMAKE_BINARY_DIR}")
+target_link_libraries(hopsim_test_support INTERFACE hopsim_core GTest::gtest_main)
+
+# hopsim_add_test(NAME LABELS <labels...> SOURCES <files...> [TIMEOUT s])
+function(hopsim_add_test name)
+  cmake_parse_arguments(T "" "TIMEOUT" "LABELS;SOURCES;LIBRARIES" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE hopsim_test_support ${T_LIBRARIES})
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 120)
+  endif()
+  gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT}
+                       DISCOVERY_TIMEOUT 30)
+endfunction()
+
+add_subdirectory(unit)
+add_subdirectory(regression)
+add_subdirectory(cli)
+if(HOPSIM_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

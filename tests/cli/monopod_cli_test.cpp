@@ -1,0 +1,198 @@
+// The monopod executable as a user meets it: defaults, help, outputs, exit
+// codes, and nothing written when the input is bad.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "test_support.hpp"
+
+extern char** environ;
+
+namespace hopsim {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+class MonopodCli : public testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::path(testing::TempDir()) / ("monopod_cli_" + std::to_string(::getpid()) + "_" +
+                                           testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  static std::string slurp(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+  }
+
+  Result run(const std::string& args) {
+    std::string command = "cd '" + dir_.string() + "' && '" + test::program("monopod") + "' " + args +
+                          " > stdout.txt 2> stderr.txt";
+    int status = std::system(command.c_str());
+    Result r;
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = slurp(dir_ / "stdout.txt");
+    r.err = slurp(dir_ / "stderr.txt");
+    fs::remove(dir_ / "stdout.txt");
+    fs::remove(dir_ / "stderr.txt");
+    return r;
+  }
+
+  // Bad input: exit 2, one line on stderr naming the problem, no output file.
+  void expect_rejected(const std::string& args, const std::string& names) {
+    Result r = run(args + " --csv out.csv --summary-json out.json");
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.err;
+    EXPECT_NE(r.err.find(names), std::string::npos) << args << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(fs::exists(dir_ / "out.csv")) << args;
+    EXPECT_FALSE(fs::exists(dir_ / "out.json")) << args;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+  }
+
+  std::vector<std::string> files() const {
+    std::vector<std::string> names;
+    for (const auto& entry : fs::directory_iterator(dir_)) names.push_back(entry.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(MonopodCli, RunsOnItsDefaultsFromAnyDirectory) {
+  Result r = run("");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("monopod2d (2D)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("did not fall"), std::string::npos) << r.out;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+}
+
+TEST_F(MonopodCli, HelpListsTheOptions) {
+  Result r = run("--help");
+  EXPECT_EQ(r.exit_code, 0);
+  for (const char* option : {"--dim", "--robot", "--duration", "--speed", "--velocity", "--set", "--csv",
+                             "--summary-json", "--perturb-seed", "Exit codes"})
+    EXPECT_NE(r.out.find(option), std::string::npos) << option;
+}
+
+TEST_F(MonopodCli, RejectsBadOptionsBeforeWritingAnything) {
+  expect_rejected("--bogus", "--bogus");
+  expect_rejected("--dim 4", "--dim");
+  expect_rejected("--duration -1", "--duration");
+  expect_rejected("--duration nan", "--duration");
+  expect_rejected("--duration abc", "--duration");
+  expect_rejected("--speed 5", "--speed 5: must be within [-1.2, 1.2]");
+  expect_rejected("--velocity 0.5,0.1", "--velocity: only for 3D");
+  expect_rejected("--set body.mass=-1", "body.mass: must be > 0");
+  expect_rejected("--set body.mass=nan", "body.mass");
+  expect_rejected("--set controller.kz=1", "--set controller.kz=1: unknown key");
+  expect_rejected("--set controller.ks", "expected KEY=VALUE");
+  expect_rejected("--set sim.step=0", "sim.step");
+  expect_rejected("--set slider.lower_stop=0.3", "slider.lower_stop: must be <= slider.upper_stop");
+  expect_rejected("--set estimator.contact_cutoff_hz=100", "Nyquist");
+  expect_rejected("--robot missing.toml", "missing.toml: cannot open robot file");
+  expect_rejected("--perturb-amplitude -1", "--perturb-amplitude");
+}
+
+TEST_F(MonopodCli, BrokenRobotFileNamesFileAndLine) {
+  std::ofstream(dir_ / "broken.toml") << "[robot]\nname = \"x\"\nkind = \"monopod\n";
+  expect_rejected("--robot broken.toml", "broken.toml:3");
+  std::ofstream(dir_ / "broken.toml") << "";
+  expect_rejected("--robot broken.toml", "robot.kind: missing");
+}
+
+TEST_F(MonopodCli, UnwritableOutputsFailWithExitOne) {
+  Result r = run("--duration 1 --csv /nonexistent-dir/out.csv");
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("/nonexistent-dir/out.csv: cannot create"), std::string::npos) << r.err;
+  r = run("--duration 1 --csv /dev/full");
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("/dev/full: write failed"), std::string::npos) << r.err;
+  r = run("--duration 1 --summary-json /dev/full");
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  r = run("--duration 1 --csv .");
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_EQ(files(), std::vector<std::string>{}) << "nothing half-written";
+}
+
+TEST_F(MonopodCli, SameCommandSameTelemetryBitForBit) {
+  ASSERT_EQ(run("--dim 3 --duration 4 --perturb-seed 5 --csv a.csv").exit_code, 0);
+  ASSERT_EQ(run("--dim 3 --duration 4 --perturb-seed 5 --csv b.csv").exit_code, 0);
+  const std::string a = slurp(dir_ / "a.csv");
+  EXPECT_EQ(a, slurp(dir_ / "b.csv"));
+  // 800 rows of every body's pose among the thesis's state variables.
+  EXPECT_EQ(std::count(a.begin(), a.end(), '\n'), 801);
+  const std::string header = a.substr(0, a.find('\n'));
+  for (const char* column : {"t,", "body_vx", "pitch", "leg1_angle_y", "leg1_torque_x", "slider1_force",
+                             "foot1_contact_raw", "foot1_ground_time", "v_des_x", "p_des_x", "body_qw",
+                             "slider1_qz"})
+    EXPECT_NE(header.find(column), std::string::npos) << column;
+}
+
+TEST_F(MonopodCli, SummaryJsonHasEveryKey) {
+  ASSERT_EQ(run("--duration 4 --summary-json s.json").exit_code, 0);
+  const std::string json = slurp(dir_ / "s.json");
+  for (const char* key :
+       {"robot", "dim", "gait", "duration_s", "step_s", "steps", "fell", "fall_time_s", "fall_reason", "hops",
+        "apex_median_m", "apex_min_m", "apex_max_m", "pitch_mean_deg", "pitch_rms_deg", "pitch_max_abs_deg",
+        "roll_mean_deg", "roll_rms_deg", "roll_max_abs_deg", "speed_x_mean_mps", "speed_y_mean_mps", "drift_y_m",
+        "yaw_end_deg", "hop_period_median_s", "stance_time_median_s", "wall_s", "steps_per_s", "realtime_factor"})
+  {
+    std::string quoted = std::string(1, '"').append(key).append("\":");  // (GCC 12 -Wrestrict false positive with +)
+    EXPECT_NE(json.find(quoted), std::string::npos) << key;
+  }
+  EXPECT_NE(json.find("\"gait\": null"), std::string::npos);
+  EXPECT_NE(json.find("\"fell\": false"), std::string::npos);
+  EXPECT_NE(json.find("\"steps\": 800"), std::string::npos);
+}
+
+TEST_F(MonopodCli, InterruptKeepsWholeRowsAndExits130) {
+  const std::string csv = (dir_ / "long.csv").string();
+  const std::string exe = test::program("monopod");
+  std::vector<std::string> args = {exe, "--duration", "100000", "--csv", csv, "--quiet"};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  ASSERT_EQ(posix_spawn(&pid, exe.c_str(), nullptr, nullptr, argv.data(), environ), 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(600));
+  ::kill(pid, SIGINT);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  const std::string text = slurp(csv);
+  ASSERT_FALSE(text.empty());
+  EXPECT_EQ(text.back(), '\n');
+  const auto header_commas = std::count(text.begin(), text.begin() + text.find('\n'), ',');
+  std::istringstream lines(text);
+  std::string line;
+  long rows = 0;
+  while (std::getline(lines, line)) {
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','), header_commas);
+    ++rows;
+  }
+  EXPECT_GT(rows, 10);
+  EXPECT_EQ(files(), std::vector<std::string>{"long.csv"}) << "no temporary left behind";
+}
+
+}  // namespace
+}  // namespace hopsim

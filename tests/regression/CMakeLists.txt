@@ -1,0 +1,1 @@
+hopsim_add_test(monopod_regression LABELS regression monopod SOURCES monopod_regression_test.cpp TIMEOUT 300)

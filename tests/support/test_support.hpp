@@ -1,0 +1,19 @@
+// Helpers the tests share: the shipped robot files and the built programs.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "hopsim/robot_spec.hpp"
+
+namespace hopsim::test {
+
+inline std::string robot_path(const std::string& file) { return std::string(HOPSIM_SOURCE_DIR) + "/robots/" + file; }
+
+inline RobotSpec shipped_robot(const std::string& file, const std::vector<Override>& overrides = {}) {
+  return load_robot_spec(robot_path(file), overrides);
+}
+
+inline std::string program(const std::string& name) { return std::string(HOPSIM_BINARY_DIR) + "/" + name; }
+
+}  // namespace hopsim::test

@@ -1,0 +1,58 @@
+#include "hopsim/raibert_laws.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace hopsim {
+namespace {
+
+constexpr double kMaxAngle = 30 * std::numbers::pi / 180;
+
+TEST(DesiredVelocity, ClampsTheDistanceToTheTarget) {
+  // The reference sets P_des = 42195 m, so it runs at v_max.
+  EXPECT_EQ(desired_velocity_toward(42195, 3.0, 1.2), 1.2);
+  EXPECT_EQ(desired_velocity_toward(-50, 0.0, 1.2), -1.2);
+  EXPECT_DOUBLE_EQ(desired_velocity_toward(1.0, 0.5, 1.2), 0.5);
+  EXPECT_EQ(limit_speed(2.0, 1.5), 1.5);
+  EXPECT_EQ(limit_speed(-0.3, 1.5), -0.3);
+}
+
+TEST(FootPlacement, NeutralPointPlusSpeedCorrection) {
+  // Eq. 2.1: Tg v / 2 + k6 (v - v_des) = 0.16*0.6/2 + 0.07*(0.6 - 1.2) = 0.048 - 0.042.
+  EXPECT_NEAR(foot_placement(0.16, 0.6, 1.2, 0.07), 0.006, 1e-15);
+  // At the desired speed the foot goes to the neutral point.
+  EXPECT_NEAR(foot_placement(0.16, 1.0, 1.0, 0.07), 0.08, 1e-15);
+}
+
+TEST(TouchdownLegAngle, IsBodyAngleMinusAsinAsCoded) {
+  // Eq. 2.2 literally: theta_des = pitch - asin(p/r).
+  EXPECT_NEAR(touchdown_leg_angle(0.047, 0.47, 0.0, kMaxAngle), -std::asin(0.1), 1e-15);
+  EXPECT_NEAR(touchdown_leg_angle(0.047, 0.47, 0.05, kMaxAngle), 0.05 - std::asin(0.1), 1e-15);
+}
+
+TEST(TouchdownLegAngle, StaysInsideTheHipStops) {
+  // A huge placement clamps asin's angle to pitch + max: theta_des = -max exactly.
+  EXPECT_NEAR(touchdown_leg_angle(10.0, 0.47, 0.1, kMaxAngle), -kMaxAngle, 1e-12);
+  EXPECT_NEAR(touchdown_leg_angle(-10.0, 0.47, -0.1, kMaxAngle), kMaxAngle, 1e-12);
+}
+
+TEST(LegServo, IsProportionalDerivative) {
+  // Eq. 2.3: -k1 (theta - theta_des) - k2 omega = -100*(0.1 - 0.3) - 10*0.5.
+  EXPECT_NEAR(leg_servo_torque(0.1, 0.3, 0.5, 100, 10), 15.0, 1e-12);
+}
+
+TEST(StanceAttitude, SumsAngleRateAndSpeedTerms) {
+  // Eq. 2.4: k3 pitch + k4 omega + k5 v = 1000*0.02 + 300*(-0.1) + 280*0.5.
+  EXPECT_NEAR(stance_attitude_torque(0.02, -0.1, 0.5, 1000, 300, 280), 130.0, 1e-12);
+}
+
+TEST(Thrust, AddsTheOffsetOnlyWhileExtendingInStance) {
+  EXPECT_NEAR(monopod_thrust(Phase::Sky, 0.17, 0.3, 2000, 0.05), 340.0, 1e-12);
+  EXPECT_NEAR(monopod_thrust(Phase::Ground, 0.12, -0.4, 2000, 0.05), 240.0, 1e-12);
+  EXPECT_NEAR(monopod_thrust(Phase::Ground, 0.12, 0.4, 2000, 0.05), 340.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace hopsim

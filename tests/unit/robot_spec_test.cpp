@@ -1,0 +1,149 @@
+// Each kind of bad robot file or --set gives one line naming the file, the
+// key and what is allowed.
+#include "hopsim/robot_spec.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "hopsim/errors.hpp"
+#include "test_support.hpp"
+
+namespace hopsim {
+namespace {
+
+std::string shipped_text(const std::string& file = "monopod2d.toml") {
+  std::ifstream in(test::robot_path(file));
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::string replace_line(std::string text, const std::string& starts_with, const std::string& line) {
+  std::regex pattern("(^|\n)" + starts_with + "[^\n]*");
+  std::string out = std::regex_replace(text, pattern, "$1" + line, std::regex_constants::format_first_only);
+  EXPECT_NE(out, text) << "no line starts with " << starts_with;
+  return out;
+}
+
+std::string error_of(const std::string& text, const std::vector<Override>& overrides = {}) {
+  try {
+    parse_robot_spec(text, "robot.toml", overrides);
+  } catch (const InputError& e) {
+    std::string message = e.what();
+    EXPECT_EQ(message.find('\n'), std::string::npos) << "one line: " << message;
+    return message;
+  }
+  ADD_FAILURE() << "no error";
+  return "";
+}
+
+TEST(RobotSpec, ShippedMonopodsLoadWithTheSpecNumbers) {
+  RobotSpec spec = test::shipped_robot("monopod2d.toml");
+  EXPECT_EQ(spec.dim, 2);
+  EXPECT_EQ(spec.body.mass, 10);
+  EXPECT_EQ(spec.leg.mass, 3);
+  EXPECT_EQ(spec.slider.mass, 0.7);
+  EXPECT_EQ(spec.controller.ks, 2000);
+  EXPECT_EQ(spec.controller.k5, 280);
+  EXPECT_EQ(spec.sim.step, 0.005);
+  EXPECT_DOUBLE_EQ(spec.placement_radius(), 0.47);
+  EXPECT_EQ(test::shipped_robot("monopod3d.toml").dim, 3);
+}
+
+TEST(RobotSpec, EveryRobotHasTheCanonicalKeys) {
+  for (RobotKind kind : {RobotKind::Monopod, RobotKind::Biped, RobotKind::Quadruped}) {
+    auto keys = robot_keys(kind);
+    for (const char* key : {"body.mass", "leg.mass", "slider.mass", "controller.ks", "controller.k1", "controller.k2",
+                            "controller.k3", "controller.k4", "controller.k5", "controller.k6",
+                            "controller.max_speed", "sim.step"})
+      EXPECT_NE(std::find(keys.begin(), keys.end(), key), keys.end()) << to_string(kind) << " " << key;
+  }
+}
+
+TEST(RobotSpec, SyntaxErrorNamesFileAndLine) {
+  std::string e = error_of(replace_line(shipped_text(), "mass = 10.0", "mass = = 10"));
+  EXPECT_NE(e.find("robot.toml:"), std::string::npos) << e;
+  EXPECT_NE(e.find("syntax error"), std::string::npos) << e;
+}
+
+TEST(RobotSpec, UnknownKeyListsTheSectionsKeys) {
+  std::string e = error_of(replace_line(shipped_text(), "mass = 10.0", "mass = 10.0\nmas = 3"));
+  EXPECT_NE(e.find("robot.toml: body.mas: unknown key"), std::string::npos) << e;
+  EXPECT_NE(e.find("body.mass"), std::string::npos) << e;
+}
+
+TEST(RobotSpec, MissingKeyIsNamed) {
+  std::string e = error_of(replace_line(shipped_text(), "k4 = ", ""));
+  EXPECT_NE(e.find("controller.k4: missing"), std::string::npos) << e;
+}
+
+TEST(RobotSpec, DuplicateKeyIsRejected) {
+  std::string e = error_of(replace_line(shipped_text(), "k4 = ", "k4 = 300.0\nk4 = 301.0"));
+  EXPECT_NE(e.find("robot.toml:"), std::string::npos) << e;
+  EXPECT_NE(e.find("k4"), std::string::npos) << e;
+}
+
+TEST(RobotSpec, WrongTypeSaysWhatIsExpected) {
+  std::string e = error_of(replace_line(shipped_text(), "ks = ", "ks = \"stiff\""));
+  EXPECT_NE(e.find("controller.ks: must be a number, got a string"), std::string::npos) << e;
+  e = error_of(replace_line(shipped_text(), "size = ", "size = [0.8, 0.1]"));
+  EXPECT_NE(e.find("body.size: must be an array of 3 numbers"), std::string::npos) << e;
+}
+
+TEST(RobotSpec, NonFiniteAndNegativeValuesAreRejected) {
+  EXPECT_NE(error_of(replace_line(shipped_text(), "ks = ", "ks = nan")).find("controller.ks: must be >= 0, got nan"),
+            std::string::npos);
+  EXPECT_NE(error_of(replace_line(shipped_text(), "k1 = ", "k1 = inf")).find("controller.k1"), std::string::npos);
+  std::string e = error_of(replace_line(shipped_text(), "mass = 10.0", "mass = -10.0"));
+  EXPECT_NE(e.find("body.mass: must be > 0, got -10"), std::string::npos) << e;
+  e = error_of(replace_line(shipped_text(), "mass = 10.0", "mass = 0"));
+  EXPECT_NE(e.find("body.mass: must be > 0, got 0"), std::string::npos) << e;
+}
+
+TEST(RobotSpec, OutOfRangeRelationsAreRejected) {
+  std::string e = error_of(replace_line(shipped_text(), "step = ", "step = 0"));
+  EXPECT_NE(e.find("sim.step: must be (0, 0.1]"), std::string::npos) << e;
+  e = error_of(replace_line(shipped_text(), "lower_stop = ", "lower_stop = 0.2"));
+  EXPECT_NE(e.find("slider.lower_stop: must be <= slider.upper_stop (0.17), got 0.2"), std::string::npos) << e;
+  e = error_of(replace_line(shipped_text(), "contact_cutoff_hz = ", "contact_cutoff_hz = 200.0"));
+  EXPECT_NE(e.find("estimator.contact_cutoff_hz: must be below the Nyquist rate"), std::string::npos) << e;
+  e = error_of(replace_line(shipped_text(), "angle_limit_deg = ", "angle_limit_deg = 90"));
+  EXPECT_NE(e.find("leg.angle_limit_deg: must be (0, 90)"), std::string::npos) << e;
+  e = error_of(replace_line(shipped_text(), "dim = ", "dim = 4"));
+  EXPECT_NE(e.find("robot.dim: must be 2 or 3, got 4"), std::string::npos) << e;
+}
+
+TEST(RobotSpec, OverridesAreValidatedLikeTheFile) {
+  RobotSpec spec = parse_robot_spec(shipped_text(), "robot.toml", {{"controller.ks", "2600"}, {"body.mass", "20"}});
+  EXPECT_EQ(spec.controller.ks, 2600);
+  EXPECT_EQ(spec.body.mass, 20);
+  std::string e = error_of(shipped_text(), {{"body.mass", "-1"}});
+  EXPECT_NE(e.find("--set body.mass=-1"), std::string::npos) << e;
+  EXPECT_NE(e.find("must be > 0"), std::string::npos) << e;
+  e = error_of(shipped_text(), {{"body.mas", "1"}});
+  EXPECT_NE(e.find("--set body.mas=1: unknown key"), std::string::npos) << e;
+  e = error_of(shipped_text(), {{"controller.ks", "abc"}});
+  EXPECT_NE(e.find("--set controller.ks=abc: value is not valid"), std::string::npos) << e;
+  e = error_of(shipped_text(), {{"sim.step", "1e9"}});
+  EXPECT_NE(e.find("--set sim.step=1e9"), std::string::npos) << e;
+  EXPECT_THROW(parse_override("controller.ks"), InputError);
+  EXPECT_THROW(parse_override("=3"), InputError);
+  Override o = parse_override("render.camera_offset=[1, 2, 3]");
+  EXPECT_EQ(o.key, "render.camera_offset");
+  EXPECT_EQ(o.value, "[1, 2, 3]");
+}
+
+TEST(RobotSpec, MissingFileIsNamed) {
+  try {
+    load_robot_spec("/nonexistent/robot.toml");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/robot.toml: cannot open"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace hopsim

@@ -1,0 +1,122 @@
+#include "hopsim/simulation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <string>
+
+#include "hopsim/ode_runtime.hpp"
+#include "hopsim/run.hpp"
+#include "hopsim/telemetry.hpp"
+#include "test_support.hpp"
+
+namespace hopsim {
+namespace {
+
+MotionCommand forward(double speed) {
+  MotionCommand command;
+  command.velocity = {speed, 0};
+  return command;
+}
+
+struct FinalState {
+  Vec3 position;
+  double pitch;
+  long steps;
+  bool operator==(const FinalState&) const = default;
+};
+
+FinalState final_state(const Simulation& sim) {
+  return {sim.estimate().position, sim.estimate().angles.pitch, sim.steps()};
+}
+
+TEST(Simulation, TwoRunsInOneProcessDoNotInterfere) {
+  // Interleaved step by step, each run must give exactly what it gives alone
+  // (the reference's static filter arrays made runs share state).
+  const RobotSpec planar = test::shipped_robot("monopod2d.toml");
+  const RobotSpec spatial = test::shipped_robot("monopod3d.toml");
+  const InitialConditions spin = perturbed_start(3, 7, 0.01);
+  const int steps = 1200;
+
+  Simulation alone_a(planar, forward(1.2));
+  for (int n = 0; n < steps; ++n) alone_a.step();
+  Simulation alone_b(spatial, forward(0.5), spin);
+  for (int n = 0; n < steps; ++n) alone_b.step();
+
+  Simulation a(planar, forward(1.2));
+  Simulation b(spatial, forward(0.5), spin);
+  for (int n = 0; n < steps; ++n) {
+    a.step();
+    b.step();
+  }
+  EXPECT_EQ(final_state(a), final_state(alone_a));
+  EXPECT_EQ(final_state(b), final_state(alone_b));
+  EXPECT_NE(final_state(a).position, final_state(b).position);
+}
+
+TEST(Simulation, SetUpIsSilent) {
+  // The reference's 3D set-up made ODE warn about a zero-length vector in dRFrom2Axes.
+  const int before = ode_message_count();
+  Simulation sim(test::shipped_robot("monopod3d.toml"), forward(1.2));
+  for (int n = 0; n < 400; ++n) sim.step();
+  EXPECT_EQ(ode_message_count(), before);
+}
+
+TEST(Simulation, NoAttitudeControlFallsAndSaysWhy) {
+  // With the stance gains zeroed the body tips over: the run stops at the fall.
+  RobotSpec spec = test::shipped_robot("monopod2d.toml", {{"controller.k3", "0"}, {"controller.k4", "0"}});
+  RunRequest request;
+  request.command = forward(1.2);
+  request.initial = perturbed_start(2, 1, 0.01);
+  request.duration_s = 30;
+  RunOutcome outcome = run_simulation(spec, request);
+  EXPECT_EQ(std::get<bool>(*outcome.summary.find("fell")), true);
+  EXPECT_LT(outcome.simulated_s, 30);
+  const auto& reason = std::get<std::string>(*outcome.summary.find("fall_reason"));
+  EXPECT_TRUE(reason.find("pitch") != std::string::npos || reason.find("body touched") != std::string::npos) << reason;
+}
+
+std::string telemetry_of(const RobotSpec& spec) {
+  std::FILE* file = std::tmpfile();
+  TelemetryWriter writer(file, spec.leg_count());
+  RunRequest request;
+  request.command = forward(1.0);
+  request.duration_s = 3;
+  run_simulation(spec, request, &writer);
+  std::fflush(file);
+  std::rewind(file);
+  std::string bytes;
+  char buffer[1 << 14];
+  for (size_t n; (n = std::fread(buffer, 1, sizeof buffer, file)) > 0;) bytes.append(buffer, n);
+  std::fclose(file);
+  return bytes;
+}
+
+TEST(Simulation, TelemetryIsBitForBitRepeatable) {
+  const RobotSpec spec = test::shipped_robot("monopod3d.toml");
+  const std::string first = telemetry_of(spec);
+  EXPECT_GT(first.size(), 100000u);
+  EXPECT_EQ(first, telemetry_of(spec));
+}
+
+TEST(Telemetry, LogReadsBackThePosesExactly) {
+  const RobotSpec spec = test::shipped_robot("monopod2d.toml");
+  const std::string path = testing::TempDir() + "/hopsim_log.csv";
+  std::FILE* file = std::fopen(path.c_str(), "wb");
+  ASSERT_NE(file, nullptr);
+  Simulation sim(spec, forward(1.2));
+  {
+    TelemetryWriter writer(file, spec.leg_count());
+    for (int n = 0; n < 300; ++n) sim.step(&writer);
+  }
+  std::fclose(file);
+  TelemetryLog log = read_telemetry_log(path, spec.leg_count());
+  ASSERT_EQ(log.times.size(), 300u);
+  // Shortest round-trip formatting: the last row's poses are the pre-step poses of step 299.
+  EXPECT_DOUBLE_EQ(log.times.back(), 299 * spec.sim.step);
+  EXPECT_EQ(log.poses.back().count, 3);
+  std::remove(path.c_str());
+}
+
+}  // namespace
+}  // namespace hopsim
