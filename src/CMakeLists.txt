@@ -9,6 +9,11 @@ add_library(hopsim_core STATIC
   model.cpp
   controller.cpp
   monopod_controller.cpp
+  biped_controller.cpp
+  leg_state_machine.cpp
+  gait.cpp
+  virtual_leg.cpp
+  quadruped_controller.cpp
   simulation.cpp
   run_statistics.cpp
   telemetry.cpp
@@ -23,7 +28,6 @@ target_include_directories(hopsim_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_compile_definitions(hopsim_core PRIVATE HOPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(hopsim_core PUBLIC PkgConfig::ODE PkgConfig::TOMLPP Threads::Threads)
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/frame_recorder.cpp) # TEMP until the renderer lands
 # Rendering: scene -> pixels -> PNG/MP4. Knows nothing of ODE.
 add_library(hopsim_render STATIC
   offscreen_context.cpp
@@ -34,8 +38,9 @@ add_library(hopsim_render STATIC
 )
 target_include_directories(hopsim_render PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_compile_definitions(hopsim_render PRIVATE HOPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(hopsim_render PUBLIC PkgConfig::OSMESA PNG::PNG Threads::Threads)
-endif() # TEMP
+# Public headers use C++20 (std::span); zlib for the PNG frame encoder's checksums.
+target_compile_features(hopsim_render PUBLIC cxx_std_20)
+target_link_libraries(hopsim_render PUBLIC PkgConfig::OSMESA PNG::PNG ZLIB::ZLIB Threads::Threads)
 
 add_subdirectory(apps)
 add_subdirectory(tools)

@@ -1,7 +1,9 @@
 #include "hopsim/controller.hpp"
 
+#include "hopsim/biped_controller.hpp"
 #include "hopsim/errors.hpp"
 #include "hopsim/monopod_controller.hpp"
+#include "hopsim/quadruped_controller.hpp"
 #include "hopsim/raibert_laws.hpp"
 
 namespace hopsim {
@@ -18,6 +20,9 @@ std::unique_ptr<Controller> make_controller(const RobotSpec& spec, const MotionC
   static_cast<void>(gait);
   switch (spec.kind) {
     case RobotKind::Monopod: return std::make_unique<MonopodController>(spec, command);
+    case RobotKind::Biped: return std::make_unique<BipedController>(spec, command);
+    case RobotKind::Quadruped:
+      return std::make_unique<QuadrupedController>(spec, command, gait_named(gait.empty() ? "trot" : gait));
     default: break;
   }
   throw InputError(spec.source + ": robot.kind: no controller for a " + to_string(spec.kind) + " yet");

@@ -19,9 +19,9 @@ double foot_placement(double ground_time, double velocity, double velocity_desir
 
 double touchdown_leg_angle(double foot_placement, double radius, double body_angle,
                            double max_leg_angle) {
-  double ratio = std::clamp(foot_placement / radius, std::sin(body_angle - max_leg_angle),
-                            std::sin(body_angle + max_leg_angle));
-  return body_angle - std::asin(ratio);
+  // asin is monotonic: clamping its angle equals clamping the ratio to the sines of the bounds.
+  double angle = std::asin(std::clamp(foot_placement / radius, -1.0, 1.0));
+  return body_angle - std::clamp(angle, body_angle - max_leg_angle, body_angle + max_leg_angle);
 }
 
 double leg_servo_torque(double leg_angle, double leg_angle_desired, double leg_rate, double k1,
@@ -38,6 +38,16 @@ double monopod_thrust(Phase phase, double slider_position, double slider_velocit
                       double offset) {
   bool extending = phase == Phase::Ground && slider_velocity >= 0;
   return ks * (slider_position + (extending ? offset : 0.0));
+}
+
+double active_flight_slider_force(double body_vertical_velocity, double slider_position, double ks,
+                                  double max_position, double retraction_force) {
+  return body_vertical_velocity < 0 ? ks * (slider_position + max_position) : retraction_force;
+}
+
+double active_stance_slider_force(double slider_position, double slider_velocity, double ks,
+                                  double max_position, double extension_force) {
+  return ks * (slider_position + max_position) + (slider_velocity >= 0 ? extension_force : 0.0);
 }
 
 }  // namespace hopsim

@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <limits>
@@ -115,6 +116,9 @@ const std::vector<KeyRule>& schema() {
       {"controller.thrust_offset", kMonopod, HOPSIM_FIELD(double, controller.thrust_offset), non_negative()},
       {"controller.extension_force", kBiped | kQuadruped, HOPSIM_FIELD(double, controller.extension_force), non_negative()},
       {"controller.retraction_force", kBiped | kQuadruped, HOPSIM_FIELD(double, controller.retraction_force), {-kInf, 0, false, false}},
+      {"controller.kx5", kQuadruped, HOPSIM_FIELD(double, controller.kx5), non_negative()},
+      {"controller.yaw_kp", kQuadruped, HOPSIM_FIELD(double, controller.yaw_kp), non_negative()},
+      {"controller.yaw_kd", kQuadruped, HOPSIM_FIELD(double, controller.yaw_kd), non_negative()},
       {"estimator.velocity_cutoff_hz", kAll, HOPSIM_FIELD(double, estimator.velocity_cutoff_hz), positive()},
       {"estimator.contact_cutoff_hz", kAll, HOPSIM_FIELD(double, estimator.contact_cutoff_hz), positive()},
       {"estimator.contact_threshold", kAll, HOPSIM_FIELD(double, estimator.contact_threshold), {0, 1, true, true}},
@@ -432,6 +436,8 @@ RobotSpec parse_robot_spec(const std::string& toml_text, const std::string& sour
 }
 
 RobotSpec load_robot_spec(const std::string& path, const std::vector<Override>& overrides) {
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) throw InputError(path + ": is a directory, not a robot file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open robot file (" + std::string(std::strerror(errno)) + ")");
   std::ostringstream text;

@@ -55,7 +55,9 @@ void Simulation::check_fall(const Estimate& e) {
     fell("|pitch| above 45 deg");
   } else if (std::abs(e.angles.roll) > kFallAngle) {
     fell("|roll| above 45 deg");
-  } else if (std::hypot(true_velocity[0], true_velocity[1], true_velocity[2]) > kMaxSpeed ||
+  } else if (true_velocity[0] * true_velocity[0] + true_velocity[1] * true_velocity[1] +
+                     true_velocity[2] * true_velocity[2] >
+                 kMaxSpeed * kMaxSpeed ||
              e.position[2] > kMaxHeight) {
     std::ostringstream reason;
     reason << "left the sane envelope (speed > " << kMaxSpeed << " m/s or height > " << kMaxHeight << " m)";

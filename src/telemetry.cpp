@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -128,8 +129,20 @@ void TelemetryWriter::on_step(const Simulation& sim) {
 }
 
 TelemetryLog read_telemetry_log(const std::string& path, int leg_count) {
-  std::ifstream in(path);
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) throw InputError(path + ": is a directory, not a telemetry log");
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open telemetry log");
+  TelemetryLog log;
+  parse_telemetry_log(in, path, leg_count, [&](double t, const BodyPoses& poses) {
+    log.times.push_back(t);
+    log.poses.push_back(poses);
+  });
+  return log;
+}
+
+long parse_telemetry_log(std::istream& in, const std::string& path, int leg_count,
+                         const std::function<void(double, const BodyPoses&)>& on_row) {
   std::string line;
   if (!std::getline(in, line)) throw InputError(path + ": empty telemetry log (expected a CSV header)");
   std::vector<std::string> header;
@@ -149,7 +162,8 @@ TelemetryLog read_telemetry_log(const std::string& path, int leg_count) {
       throw InputError(path + ":1: column '" + name + "' missing (a log written by --csv for this robot is expected)");
     index.push_back(found);
   }
-  TelemetryLog log;
+  long rows = 0;
+  double last_time = 0;
   std::vector<double> values(header.size());
   for (long line_number = 2; std::getline(in, line); ++line_number) {
     if (line.empty()) continue;
@@ -165,7 +179,7 @@ TelemetryLog read_telemetry_log(const std::string& path, int leg_count) {
       p = next + (next != end ? 1 : 0);
     }
     double t = values[index[0]];
-    if (!log.times.empty() && !(t > log.times.back()))
+    if (rows > 0 && !(t > last_time))
       throw InputError(path + ":" + std::to_string(line_number) + ": time t must increase from row to row");
     BodyPoses poses;
     poses.count = 1 + 2 * leg_count;
@@ -173,11 +187,12 @@ TelemetryLog read_telemetry_log(const std::string& path, int leg_count) {
       for (int f = 0; f < 3; ++f) poses.poses[b].position[f] = values[index[1 + 7 * b + f]];
       for (int f = 0; f < 4; ++f) poses.poses[b].orientation[f] = values[index[1 + 7 * b + 3 + f]];
     }
-    log.times.push_back(t);
-    log.poses.push_back(poses);
+    on_row(t, poses);
+    last_time = t;
+    ++rows;
   }
-  if (log.times.empty()) throw InputError(path + ": telemetry log has a header but no rows");
-  return log;
+  if (rows == 0) throw InputError(path + ": telemetry log has a header but no rows");
+  return rows;
 }
 
 }  // namespace hopsim

@@ -36,4 +36,15 @@ double stance_attitude_torque(double body_angle, double body_rate, double veloci
 double monopod_thrust(Phase phase, double slider_position, double slider_velocity, double ks,
                       double offset);
 
+// Biped/quadruped active leg (SPEC section 4). In flight: ks*(l_s + max)
+// holds the leg out while the body falls (v_z < 0); while it rises, the
+// retraction force keeps the foot up.
+double active_flight_slider_force(double body_vertical_velocity, double slider_position, double ks,
+                                  double max_position, double retraction_force);
+
+// In stance: ks*(l_s + max), plus the extension force while the slider
+// extends (filtered velocity >= 0, as the monopod's thrust).
+double active_stance_slider_force(double slider_position, double slider_velocity, double ks,
+                                  double max_position, double extension_force);
+
 }  // namespace hopsim

@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <functional>
+#include <istream>
 #include <string>
 #include <vector>
 
@@ -43,7 +44,7 @@ class TelemetryWriter final : public StepObserver {
   std::string row_;
 };
 
-// What replay needs from a log: the time and every body's pose per row.
+// What replay needs from a log: the time and every body's pose per row (whole log in memory: tests).
 struct TelemetryLog {
   std::vector<double> times;
   std::vector<BodyPoses> poses;
@@ -51,5 +52,8 @@ struct TelemetryLog {
 
 // Throws InputError naming the file, line and column on anything malformed.
 TelemetryLog read_telemetry_log(const std::string& path, int leg_count);
+// Streams the rows to on_row (replay holds one row at a time); returns the row count.
+long parse_telemetry_log(std::istream& in, const std::string& source_name, int leg_count,
+                         const std::function<void(double time, const BodyPoses& poses)>& on_row);
 
 }  // namespace hopsim

@@ -5,14 +5,19 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <sstream>
+#include <tuple>
 
 #include "hopsim/atomic_file.hpp"
 #include "hopsim/data_paths.hpp"
 #include "hopsim/errors.hpp"
+#include "hopsim/frame_recorder.hpp"
+#include "hopsim/robot_scene.hpp"
 #include "hopsim/robot_spec.hpp"
 #include "hopsim/run.hpp"
 #include "hopsim/summary.hpp"
@@ -42,6 +47,45 @@ struct Options {
   double perturb_amplitude = 0.01;
   bool list_columns = false;
   bool quiet = false;
+  // Rendering
+  std::string frames_dir;
+  std::string video_path;
+  double fps = 30;
+  std::string size = "640x480";
+  bool overwrite = false;
+  bool no_textures = false;
+  bool no_shadows = false;
+  std::vector<double> camera;  // X,Y,Z,H,P,R
+  bool camera_fixed = false;
+  std::string replay_path;
+};
+
+// Renders the states a run (or a log) offers as frames at the chosen rate.
+class FrameObserver final : public StepObserver {
+ public:
+  FrameObserver(const RobotSpec& spec, FrameRecorder& recorder) : spec_(spec), recorder_(recorder) {}
+  void on_step(const Simulation& sim) override { offer(sim.time(), sim.poses()); }
+  void offer(double t, const BodyPoses& poses) {
+    while (recorder_.due(t, spec_.sim.step)) recorder_.record(robot_scene(spec_, poses, t));
+  }
+
+ private:
+  const RobotSpec& spec_;
+  FrameRecorder& recorder_;
+};
+
+// Two observers in one pass per step.
+class BothObservers final : public StepObserver {
+ public:
+  BothObservers(StepObserver* first, StepObserver* second) : first_(first), second_(second) {}
+  void on_step(const Simulation& sim) override {
+    if (first_) first_->on_step(sim);
+    if (second_) second_->on_step(sim);
+  }
+
+ private:
+  StepObserver* first_;
+  StepObserver* second_;
 };
 
 std::string join(const std::vector<std::string>& values) {
@@ -87,6 +131,61 @@ MotionCommand motion_command(const Options& o, const RobotSpec& spec) {
   return command;
 }
 
+FrameRecorderOptions frame_options(const Options& o, const RobotSpec& spec) {
+  FrameRecorderOptions f;
+  f.frames_dir = o.frames_dir;
+  f.video_path = o.video_path;
+  f.fps = o.fps;
+  std::tie(f.width, f.height) = FrameRecorder::parse_size(o.size, "--size");
+  f.overwrite = o.overwrite;
+  f.textures = !o.no_textures;
+  f.shadows = !o.no_shadows;
+  f.textures_dir = textures_directory();
+  f.duration = o.duration;
+  f.camera.xyz = spec.render.camera_offset;
+  f.camera.hpr = spec.render.camera_hpr;
+  if (!o.camera.empty()) {
+    if (o.camera.size() != 6) throw InputError("--camera: expected X,Y,Z,H,P,R (m and degrees)");
+    for (double v : o.camera)
+      if (!std::isfinite(v)) throw InputError("--camera: values must be finite");
+    // Given in world coordinates at the start; a following camera keeps that offset.
+    for (int i = 0; i < 3; ++i) f.camera.xyz[i] = o.camera[i] - (o.camera_fixed ? 0 : spec.body.position[i]);
+    f.camera.hpr = {o.camera[3], o.camera[4], o.camera[5]};
+  } else if (o.camera_fixed) {
+    for (int i = 0; i < 3; ++i) f.camera.xyz[i] += spec.body.position[i];
+  }
+  f.camera.follow = !o.camera_fixed;
+  if (!std::isfinite(o.fps) || o.fps <= 0 || o.fps > 1000)
+    throw InputError("--fps " + show(o.fps) + ": must be in (0, 1000] frames per simulated second");
+  return f;
+}
+
+void add_frame_stats(Summary& summary, const FrameStats& stats) {
+  summary.set("frames", static_cast<long>(stats.frames));
+  summary.set("render_s", stats.render_s);
+  summary.set("encode_s", stats.encode_s);
+}
+
+// Frames from a telemetry log, no physics: the same scenes the live run drew.
+int replay(const RobotProgram& program, const Options& o, const RobotSpec& spec, FrameRecorderOptions frames) {
+  std::error_code error;
+  if (std::filesystem::is_directory(o.replay_path, error))
+    throw InputError("--replay " + o.replay_path + ": is a directory, not a telemetry log");
+  std::ifstream log(o.replay_path, std::ios::binary);
+  if (!log) throw InputError("--replay " + o.replay_path + ": cannot open telemetry log");
+  FrameRecorder recorder(frames);
+  FrameObserver observer(spec, recorder);
+  const long rows = parse_telemetry_log(log, o.replay_path, spec.leg_count(), [&](double t, const BodyPoses& poses) {
+    if (!stop_signal) observer.offer(t, poses);
+  });
+  FrameStats stats = recorder.finish();
+  if (stop_signal) return 128 + stop_signal;
+  if (!o.quiet)
+    std::printf("%s: replayed %s: %ld rows, %d frames, render %.3f s, encode %.3f s\n", program.name.c_str(),
+                o.replay_path.c_str(), rows, stats.frames, stats.render_s, stats.encode_s);
+  return kExitOk;
+}
+
 void list_columns(int leg_count) {
   for (const auto& column : telemetry_columns(leg_count))
     std::printf("%-24s %-6s %s\n", column.name.c_str(), column.unit.c_str(), column.meaning.c_str());
@@ -109,6 +208,11 @@ int run(const RobotProgram& program, const Options& o) {
   if (!std::isfinite(o.perturb_amplitude) || o.perturb_amplitude < 0 || o.perturb_amplitude > 10)
     throw InputError("--perturb-amplitude " + show(o.perturb_amplitude) + ": must be in [0, 10] rad/s");
   const MotionCommand command = motion_command(o, spec);
+  const FrameRecorderOptions frames = frame_options(o, spec);
+  if (!o.replay_path.empty() && !frames.records())
+    throw InputError("--replay: give --frames DIR and/or --video FILE.mp4 to render the log into");
+  if (frames.records()) FrameRecorder::validate(frames);  // may create the frames directory: inputs are valid
+  if (!o.replay_path.empty()) return replay(program, o, spec, frames);
 
   // Inputs are valid: only now create outputs.
   std::unique_ptr<AtomicOutputFile> csv;
@@ -126,7 +230,16 @@ int run(const RobotProgram& program, const Options& o) {
 
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
-  RunOutcome outcome = run_simulation(spec, request, telemetry.get(), &stop_signal);
+  std::unique_ptr<FrameRecorder> recorder;
+  std::unique_ptr<FrameObserver> frame_observer;
+  if (frames.records()) {
+    recorder = std::make_unique<FrameRecorder>(frames);
+    frame_observer = std::make_unique<FrameObserver>(spec, *recorder);
+  }
+  BothObservers observers(telemetry.get(), frame_observer.get());
+  RunOutcome outcome = run_simulation(spec, request, &observers, &stop_signal);
+  std::optional<FrameStats> frame_stats;
+  if (recorder) frame_stats = recorder->finish();  // every queued frame written whole, even when interrupted
   if (outcome.interrupted) {
     if (csv) csv->commit_partial();  // every row written so far is whole
     std::fprintf(stderr, "%s: interrupted at t = %.3f s; outputs closed\n", program.name.c_str(), outcome.simulated_s);
@@ -134,6 +247,7 @@ int run(const RobotProgram& program, const Options& o) {
   }
   Summary& summary = outcome.summary;
   if (o.perturb_seed) summary.set("perturb_seed", static_cast<long>(*o.perturb_seed));
+  if (frame_stats) add_frame_stats(summary, *frame_stats);
 
   if (csv) csv->commit();
   if (!o.summary_json_path.empty()) write_file_atomically(o.summary_json_path, summary_json(summary));
@@ -169,6 +283,18 @@ int run_robot_program(const RobotProgram& program, int argc, char** argv) {
   app.add_option("--perturb-seed", o.perturb_seed,
                  "perturb the initial body rates with this seed (2D: pitch rate only)");
   app.add_option("--perturb-amplitude", o.perturb_amplitude, "perturbation amplitude in rad/s (default 0.01)");
+  app.add_option("--frames", o.frames_dir, "render PNG frames DIR/frame_000001.png... (DIR is created; see --overwrite)");
+  app.add_option("--video", o.video_path, "encode an MP4 through ffmpeg (FILE.mp4)");
+  app.add_option("--fps", o.fps, "frames per simulated second (default 30; frame i shows t = i/fps)");
+  app.add_option("--size", o.size, "frame size WxH in pixels (default 640x480)");
+  app.add_flag("--overwrite", o.overwrite, "allow --frames into a non-empty directory");
+  app.add_flag("--no-textures", o.no_textures, "plain ground and sky, as drawstuff's -notex");
+  app.add_flag("--no-shadows", o.no_shadows, "no shadows, as drawstuff's -noshadows");
+  app.add_option("--camera", o.camera, "viewpoint X,Y,Z,H,P,R (m, degrees; drawstuff convention) at the start")
+      ->delimiter(',')->expected(6);
+  app.add_flag("--camera-fixed", o.camera_fixed, "keep the camera still instead of following the robot");
+  app.add_option("--replay", o.replay_path,
+                 "render frames from a telemetry CSV written by --csv, without running physics");
   app.add_flag("--list-columns", o.list_columns, "print the telemetry columns (name, unit, meaning) and exit");
   app.add_flag("--quiet", o.quiet, "print no summary");
   app.footer(

@@ -1,0 +1,16 @@
+// Any bytes as a robot file: an InputError or a valid spec, never a crash.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "hopsim/errors.hpp"
+#include "hopsim/robot_spec.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  try {
+    hopsim::parse_robot_spec(text, "fuzz.toml", {{"controller.ks", "2600"}});
+  } catch (const hopsim::InputError&) {
+  }
+  return 0;
+}

@@ -1,0 +1,260 @@
+// The quadruped's gaits, judged by window statistics of perturbed ensembles
+// (hopping is chaotic beyond ~5 s, SPEC section 2): each gait that holds must
+// not fall in any run, must run forward and straight, and must land each
+// pair's two feet together.
+//
+// Bands come from measured ensembles (20 runs of 60 s, seeds 1-20, spin
+// amplitude 0.01 rad/s; `./quadruped --gait G --dim D --duration 60
+// --perturb-seed N`), widened by about their own width again: a change in the
+// laws moves these figures far more, rounding-level differences between
+// builds do not. Pace (3D) does not hold (SPEC 5: open problem; measured 20/20
+// falls within 3 s) and has no test here: it is reported, not guarded.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "hopsim/gait.hpp"
+#include "hopsim/run.hpp"
+#include "hopsim/telemetry.hpp"
+#include "test_support.hpp"
+
+namespace hopsim {
+namespace {
+
+// Per-foot touchdowns (filtered phase edges, step numbers) of one run.
+class TouchdownWatcher final : public StepObserver {
+ public:
+  void on_step(const Simulation& sim) override {
+    const Estimate& e = sim.estimate();
+    for (int i = 0; i < e.leg_count; ++i)
+      if (e.legs[i].edge.touchdown) touchdowns[i].push_back(sim.steps());
+  }
+  std::array<std::vector<long>, kMaxLegs> touchdowns;
+};
+
+// How far apart (in steps) a pair's two feet land: for each touchdown of one
+// foot, the nearest touchdown of its partner.
+struct SyncStats {
+  long touchdowns = 0, within_one = 0, within_two = 0, max_gap = 0;
+
+  void add(const TouchdownWatcher& w, const Gait& gait) {
+    for (const auto& pair : gait.pairs) {
+      for (long t : w.touchdowns[pair[0]]) {
+        long gap = 1 << 20;
+        for (long u : w.touchdowns[pair[1]]) gap = std::min(gap, std::abs(t - u));
+        ++touchdowns;
+        within_one += gap <= 1;
+        within_two += gap <= 2;
+        max_gap = std::max(max_gap, gap);
+      }
+    }
+  }
+  double fraction_within_two() const { return touchdowns ? static_cast<double>(within_two) / touchdowns : 0; }
+  double fraction_within_one() const { return touchdowns ? static_cast<double>(within_one) / touchdowns : 0; }
+};
+
+struct Ensemble {
+  int falls = 0;
+  std::vector<Summary> summaries;
+  SyncStats sync;
+
+  std::vector<double> values(const std::string& key) const {
+    std::vector<double> out;
+    for (const auto& s : summaries) out.push_back(s.number(key));
+    return out;
+  }
+  double min(const std::string& key) const { auto v = values(key); return *std::min_element(v.begin(), v.end()); }
+  double max(const std::string& key) const { auto v = values(key); return *std::max_element(v.begin(), v.end()); }
+  double max_abs(const std::string& key) const { return std::max(std::abs(min(key)), std::abs(max(key))); }
+};
+
+// The executable's default command: run forward at the file's v_max.
+MotionCommand default_command(const RobotSpec& spec) {
+  MotionCommand c;
+  c.velocity = {spec.controller.max_speed, 0};
+  return c;
+}
+
+Ensemble run_ensemble(const RobotSpec& spec, const std::string& gait, int runs = 20, double duration_s = 60) {
+  Ensemble e;
+  for (int seed = 1; seed <= runs; ++seed) {
+    RunRequest request;
+    request.command = default_command(spec);
+    request.initial = perturbed_start(spec.dim, seed, 0.01);
+    request.gait = gait;
+    request.duration_s = duration_s;
+    TouchdownWatcher watcher;
+    Summary s = run_simulation(spec, request, &watcher).summary;
+    if (s.number("fell") > 0) ++e.falls;
+    e.sync.add(watcher, gait_named(gait));
+    e.summaries.push_back(std::move(s));
+  }
+  return e;
+}
+
+#define EXPECT_ALL_IN(ensemble, key, low, high)  \
+  do {                                           \
+    EXPECT_GE((ensemble).min(key), low) << key;  \
+    EXPECT_LE((ensemble).max(key), high) << key; \
+  } while (0)
+
+// The acceptance: forward faster than 0.5 m/s and no faster than the
+// command + 20 %, yaw at the end within 15 deg, lateral drift under 1 m.
+void expect_acceptance(const Ensemble& e, const RobotSpec& spec) {
+  EXPECT_EQ(e.falls, 0);
+  EXPECT_GT(e.min("speed_x_mean_mps"), 0.5);
+  EXPECT_LE(e.max("speed_x_mean_mps"), 1.2 * spec.controller.max_speed);
+  EXPECT_LT(e.max_abs("yaw_end_deg"), 15);
+  EXPECT_LT(e.max_abs("drift_y_m"), 1);
+}
+
+// The two virtual legs take turns: as many stances each, about one per 0.68 s cycle.
+void expect_pairs_alternate(const Ensemble& e, double min_stances) {
+  for (size_t i = 0; i < e.summaries.size(); ++i) {
+    const double first = e.summaries[i].number("stance_count_pair1");
+    const double second = e.summaries[i].number("stance_count_pair2");
+    EXPECT_LE(std::abs(first - second), 1) << "seed " << i + 1;
+    EXPECT_GE(std::min(first, second), min_stances) << "seed " << i + 1;
+  }
+}
+
+TEST(Quadruped, Trot3DHoldsForAMinuteInEveryPerturbedRun) {
+  const RobotSpec spec = test::shipped_robot("quadruped3d.toml");
+  const Ensemble e = run_ensemble(spec, "trot");
+  expect_acceptance(e, spec);
+  // Measured 88-89 stances per pair in 60 s.
+  expect_pairs_alternate(e, 84);
+  // Measured 0.884-0.937 m/s for the 1.2 command (the k6 placement settles short of it).
+  EXPECT_ALL_IN(e, "speed_x_mean_mps", 0.83, 0.99);
+  // Measured pitch RMS 1.39-2.07 deg, roll RMS 1.21-1.90 deg: it trots nearly level.
+  EXPECT_ALL_IN(e, "pitch_rms_deg", 1.0, 2.8);
+  EXPECT_ALL_IN(e, "roll_rms_deg", 0.8, 2.6);
+  // Measured |yaw_end| <= 3.83 deg (yaw servo 100/30), |drift_y| <= 0.39 m.
+  EXPECT_LT(e.max_abs("yaw_end_deg"), 8);
+  EXPECT_LT(e.max_abs("drift_y_m"), 0.8);
+  // Measured apex 0.590-0.594 m, 0.340-0.344 s between touchdowns, 0.080 s stance per pair.
+  EXPECT_ALL_IN(e, "apex_median_m", 0.58, 0.60);
+  EXPECT_ALL_IN(e, "hop_period_median_s", 0.33, 0.35);
+  EXPECT_ALL_IN(e, "stance_time_median_s", 0.07, 0.09);
+}
+
+TEST(Quadruped, Bound3DHoldsForAMinuteInEveryPerturbedRun) {
+  const RobotSpec spec = test::shipped_robot("quadruped3d.toml");
+  const Ensemble e = run_ensemble(spec, "bound");
+  expect_acceptance(e, spec);
+  // Measured 83-84 stances per pair.
+  expect_pairs_alternate(e, 80);
+  // Measured 1.119-1.131 m/s.
+  EXPECT_ALL_IN(e, "speed_x_mean_mps", 1.105, 1.145);
+  // Measured pitch RMS 9.07-9.39 deg, swinging to 18.4-20.1 deg (Raibert's bound: about +-20).
+  EXPECT_ALL_IN(e, "pitch_rms_deg", 8.7, 9.8);
+  EXPECT_ALL_IN(e, "pitch_max_abs_deg", 16.5, 22);
+  // The bound is mirror-symmetric about x-z: the initial roll and yaw spins die out.
+  // Measured roll RMS < 1e-12 deg, |yaw_end| < 1e-11 deg, |drift_y| <= 0.0025 m.
+  EXPECT_LT(e.max("roll_rms_deg"), 0.1);
+  EXPECT_LT(e.max_abs("yaw_end_deg"), 0.1);
+  EXPECT_LT(e.max_abs("drift_y_m"), 0.01);
+  // Measured apex 0.564-0.583 m (the body moves less than in the trot), period 0.356-0.368 s.
+  EXPECT_ALL_IN(e, "apex_median_m", 0.545, 0.60);
+  EXPECT_ALL_IN(e, "hop_period_median_s", 0.345, 0.38);
+}
+
+TEST(Quadruped, Trot2DHoldsForAMinuteInEveryPerturbedRun) {
+  const RobotSpec spec = test::shipped_robot("quadruped2d.toml");
+  const Ensemble e = run_ensemble(spec, "trot");
+  expect_acceptance(e, spec);
+  expect_pairs_alternate(e, 84);  // measured 88-89
+  // Measured 0.930-1.008 m/s.
+  EXPECT_ALL_IN(e, "speed_x_mean_mps", 0.87, 1.07);
+  // Measured pitch mean 0.21-0.25 deg, RMS 0.41-0.43 deg: level.
+  EXPECT_ALL_IN(e, "pitch_rms_deg", 0.38, 0.46);
+  // Planar by symmetry: nothing leaves the x-z plane.
+  EXPECT_EQ(e.max_abs("drift_y_m"), 0);
+  EXPECT_EQ(e.max("roll_rms_deg"), 0);
+  // Measured apex 0.591-0.594 m, period 0.336-0.344 s.
+  EXPECT_ALL_IN(e, "apex_median_m", 0.58, 0.60);
+  EXPECT_ALL_IN(e, "hop_period_median_s", 0.33, 0.35);
+}
+
+TEST(Quadruped, Bound2DHoldsForAMinuteInEveryPerturbedRun) {
+  const RobotSpec spec = test::shipped_robot("quadruped2d.toml");
+  const Ensemble e = run_ensemble(spec, "bound");
+  expect_acceptance(e, spec);
+  expect_pairs_alternate(e, 80);  // measured 83-85
+  // Measured 1.112-1.125 m/s.
+  EXPECT_ALL_IN(e, "speed_x_mean_mps", 1.10, 1.14);
+  // Measured pitch RMS 9.54-10.02 deg, swinging to 20.3-21.6 deg, leaning back 4.2-5.0 deg on average.
+  EXPECT_ALL_IN(e, "pitch_rms_deg", 9.0, 10.5);
+  EXPECT_ALL_IN(e, "pitch_max_abs_deg", 19, 23);
+  EXPECT_ALL_IN(e, "pitch_mean_deg", -5.8, -3.4);
+  // Measured apex 0.569-0.583 m, period 0.356-0.376 s.
+  EXPECT_ALL_IN(e, "apex_median_m", 0.555, 0.60);
+  EXPECT_ALL_IN(e, "hop_period_median_s", 0.345, 0.385);
+}
+
+TEST(Quadruped, PairsLandTheirTwoFeetTogether) {
+  // Both legs of a pair servo to the same angle and length in flight, so they
+  // land within a step or two (Raibert 1986). A bound pair shares its hips'
+  // x (in 2D one hip point): exactly together. A trot pair is diagonal, so
+  // body roll and pitch at touchdown part its feet by a step or two.
+  struct Case {
+    const char* file;
+    const char* gait;
+    long max_gap;              // steps; -1: not bounded (see the fractions)
+    double within_one, within_two;  // minimum fractions of touchdowns
+  };
+  // Measured (5 runs x 60 s each): bound 2D/3D every touchdown in the same
+  // step; trot 2D all within 1 step; trot 3D 86.4 % within 1, 98.5 % within 2
+  // (the rest: a foot that lands alone or misses a stance, gap up to 73 steps).
+  for (const Case& c : {Case{"quadruped2d.toml", "bound", 0, 1, 1}, Case{"quadruped3d.toml", "bound", 0, 1, 1},
+                        Case{"quadruped2d.toml", "trot", 1, 1, 1}, Case{"quadruped3d.toml", "trot", -1, 0.80, 0.97}}) {
+    SCOPED_TRACE(std::string(c.file) + " " + c.gait);
+    const Ensemble e = run_ensemble(test::shipped_robot(c.file), c.gait, 5, 60);
+    EXPECT_EQ(e.falls, 0);
+    EXPECT_GT(e.sync.touchdowns, 5 * 2 * 80);  // both pairs, ~84-89 stances each per run
+    if (c.max_gap >= 0) {
+      EXPECT_LE(e.sync.max_gap, c.max_gap);
+    }
+    EXPECT_GE(e.sync.fraction_within_one(), c.within_one);
+    EXPECT_GE(e.sync.fraction_within_two(), c.within_two);
+  }
+}
+
+std::string telemetry_bytes(const RobotSpec& spec, const RunRequest& request) {
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::tmpfile(), &std::fclose);
+  EXPECT_NE(file, nullptr);
+  if (!file) return {};
+  {
+    TelemetryWriter writer(file.get(), spec.leg_count());
+    run_simulation(spec, request, &writer);
+  }
+  std::fflush(file.get());
+  std::rewind(file.get());
+  std::string bytes;
+  char buffer[1 << 16];
+  for (size_t n; (n = std::fread(buffer, 1, sizeof buffer, file.get())) > 0;) bytes.append(buffer, n);
+  return bytes;
+}
+
+TEST(Quadruped, SameRunTwiceGivesIdenticalTelemetry) {
+  for (const std::string gait : {"trot", "pace", "bound"}) {
+    const RobotSpec spec = test::shipped_robot("quadruped3d.toml");
+    RunRequest request;
+    request.command = default_command(spec);
+    request.initial = perturbed_start(spec.dim, 7, 0.01);
+    request.gait = gait;
+    request.duration_s = 10;
+    const std::string first = telemetry_bytes(spec, request);
+    const std::string second = telemetry_bytes(spec, request);
+    EXPECT_GT(first.size(), 10000u) << gait;
+    EXPECT_TRUE(first == second) << gait << ": telemetry differs between identical runs";
+  }
+}
+
+}  // namespace
+}  // namespace hopsim
