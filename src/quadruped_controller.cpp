@@ -1,7 +1,7 @@
 #include "hopsim/quadruped_controller.hpp"
 
+#include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <numbers>
 
 #include "hopsim/errors.hpp"
@@ -11,10 +11,6 @@
 namespace hopsim {
 
 namespace {
-double knob(const char* name, double fallback) {  // TEMP experiment knobs
-  const char* v = std::getenv(name);
-  return v ? std::atof(v) : fallback;
-}
 
 Vec2 rotate(const Vec2& v, double angle) {
   const double c = std::cos(angle), s = std::sin(angle);
@@ -35,7 +31,8 @@ QuadrupedController::QuadrupedController(const RobotSpec& spec, const MotionComm
     pair.legs = gait.pairs[p];
     pair.centre = pair_midpoint(spec.hips.at(pair.legs[0]), spec.hips.at(pair.legs[1]));
   }
-  // With every hip on one line the pace pairs are the trot pairs' mirror image.
+  // With every hip on y = 0 a pair on one side is a front+rear pair, as in
+  // the trot: a gait rocking about x cannot be told from it.
   if (spec.dim == 2 && gait.rocking_axis == Gait::RockingAxis::Roll)
     throw InputError(spec.source + ": gait \"" + gait.name +
                      "\": in 2D every hip lies on y = 0, so it is the same as --gait trot; use trot");
@@ -98,9 +95,12 @@ void QuadrupedController::fly(const Estimate& e, const Frame& f, const VirtualLe
       c.hip_torque[axis] = leg_servo_torque(in.hip_angle[axis], target[axis], in.hip_rate[axis], gains.k1, gains.k2);
     }
     c.slider_lower_stop = spec_.slider.lower_stop;
-    c.slider_force = active_flight_slider_force(e.velocity[2], in.slider_position, gains.ks, spec_.slider.upper_stop,
-                                                gains.retraction_force);
-    if (c.slider_force > 0) c.slider_force = std::min(c.slider_force, knob("QY_FLIGHTMAX", 1e9));
+    // Capped: the unloaded 0.35 kg slider needs little force to extend, and
+    // the full ks*(l_s + max) slams it into its stop (at 5 ms steps it
+    // overshoots and taps the ground at the apex).
+    c.slider_force = std::min(active_flight_slider_force(e.velocity[2], in.slider_position, gains.ks,
+                                                         spec_.slider.upper_stop, gains.retraction_force),
+                              gains.flight_force_limit);
   }
 }
 

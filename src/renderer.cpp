@@ -197,14 +197,27 @@ struct ProfileRing {
 
 // Rings listed from the bottom (-z) to the top; bands between coincident
 // rings are zero-area and invisible, which lets caps have their own normals.
+// cos and sin of the slice angles around round shapes; immutable once built.
+struct UnitCircle {
+  std::array<double, kRoundSlices + 1> cos_of{};
+  std::array<double, kRoundSlices + 1> sin_of{};
+  UnitCircle() {
+    for (int slice = 0; slice <= kRoundSlices; ++slice) {
+      const double angle = 2 * std::numbers::pi * slice / kRoundSlices;
+      cos_of[slice] = std::cos(angle);
+      sin_of[slice] = std::sin(angle);
+    }
+  }
+};
+
 void add_revolution(Mesh& mesh, const std::vector<ProfileRing>& profile) {
+  static const UnitCircle circle;
   const GLuint first = mesh.vertex_count();
   const GLuint ring_size = kRoundSlices + 1;  // the seam vertex repeats
   for (const ProfileRing& ring : profile) {
     for (int slice = 0; slice <= kRoundSlices; ++slice) {
-      const double angle = 2 * std::numbers::pi * slice / kRoundSlices;
-      const double c = std::cos(angle);
-      const double s = std::sin(angle);
+      const double c = circle.cos_of[slice];
+      const double s = circle.sin_of[slice];
       mesh.add_vertex(ring.radius * c, ring.radius * s, ring.z, ring.normal_r * c,
                       ring.normal_r * s, ring.normal_z);
     }
@@ -372,7 +385,7 @@ struct Renderer::GlResources {
   std::vector<float> ground_positions;  // xyz, m, world
   std::vector<float> ground_texcoords;  // st, world-fixed
   std::vector<GLuint> ground_indices;
-  Mesh shape_mesh;                       // world coordinates
+  std::vector<Mesh> shape_meshes;        // one per scene shape, world coordinates
   std::vector<float> shadow_positions;   // xyz on z = 0
   std::vector<float> shadow_texcoords;   // st, same mapping as the ground
   std::vector<std::uint8_t> rgba_rows;   // readback, top row first once flipped
@@ -634,6 +647,14 @@ void Renderer::render(const Scene& scene, const Camera& camera, std::vector<std:
                                      static_cast<GLfloat>(kTowardLight[2]), 0.0f};
   glLightfv(GL_LIGHT0, GL_POSITION, light_direction);
 
+  // World-space meshes, shared by the shadow and the shape passes.
+  gl.shape_meshes.resize(scene.shapes.size());
+  for (std::size_t i = 0; i < scene.shapes.size(); ++i) {
+    gl.shape_meshes[i].clear();
+    add_shape_mesh(gl.shape_meshes[i], scene.shapes[i]);
+    transform_to_world(gl.shape_meshes[i], scene.shapes[i].pose);
+  }
+
   // Ground: unlit like drawstuff's, fading into the haze with distance.
   const Vec3 origin = ground_origin(camera);
   build_ground(origin, gl.ground_positions, gl.ground_texcoords, gl.ground_indices);
@@ -670,11 +691,7 @@ void Renderer::render(const Scene& scene, const Camera& camera, std::vector<std:
     glDepthMask(GL_FALSE);
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(-1.0f, -2.0f);
-    for (const Shape& shape : scene.shapes) {
-      Mesh& mesh = gl.shape_mesh;
-      mesh.clear();
-      add_shape_mesh(mesh, shape);
-      transform_to_world(mesh, shape.pose);
+    for (const Mesh& mesh : gl.shape_meshes) {
       gl.shadow_positions.resize(mesh.positions.size());
       gl.shadow_texcoords.resize(mesh.positions.size() / 3 * 2);
       for (std::size_t v = 0; v < mesh.positions.size() / 3; ++v) {
@@ -699,11 +716,9 @@ void Renderer::render(const Scene& scene, const Camera& camera, std::vector<std:
   glDisable(GL_TEXTURE_2D);
   glEnable(GL_LIGHTING);
   glEnable(GL_CULL_FACE);
-  for (const Shape& shape : scene.shapes) {
-    Mesh& mesh = gl.shape_mesh;
-    mesh.clear();
-    add_shape_mesh(mesh, shape);
-    transform_to_world(mesh, shape.pose);
+  for (std::size_t i = 0; i < scene.shapes.size(); ++i) {
+    const Shape& shape = scene.shapes[i];
+    const Mesh& mesh = gl.shape_meshes[i];
     const bool translucent = shape.color.a < 1.0f;
     if (translucent) {
       glEnable(GL_BLEND);

@@ -116,6 +116,7 @@ const std::vector<KeyRule>& schema() {
       {"controller.thrust_offset", kMonopod, HOPSIM_FIELD(double, controller.thrust_offset), non_negative()},
       {"controller.extension_force", kBiped | kQuadruped, HOPSIM_FIELD(double, controller.extension_force), non_negative()},
       {"controller.retraction_force", kBiped | kQuadruped, HOPSIM_FIELD(double, controller.retraction_force), {-kInf, 0, false, false}},
+      {"controller.flight_force_limit", kQuadruped, HOPSIM_FIELD(double, controller.flight_force_limit), positive()},
       {"controller.kx5", kQuadruped, HOPSIM_FIELD(double, controller.kx5), non_negative()},
       {"controller.yaw_kp", kQuadruped, HOPSIM_FIELD(double, controller.yaw_kp), non_negative()},
       {"controller.yaw_kd", kQuadruped, HOPSIM_FIELD(double, controller.yaw_kd), non_negative()},

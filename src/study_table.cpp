@@ -478,7 +478,8 @@ std::string write_stability_map(const Study& study, const StudyTable& table, con
          << "set output " << gnuplot_quote(temporary) << "\n"
          << "set title "
          << gnuplot_quote((study.title.empty() ? study.name : study.title) + " (" + shortest(study.duration_s) +
-                          " s runs)")
+                          " s runs" +
+                          (study.perturb_runs > 0 ? ", ensembles of " + std::to_string(study.perturb_runs) : "") + ")")
          << "\n"
          << "set xlabel " << gnuplot_quote(parameter_label(across.key)) << "\n"
          << "set ylabel " << gnuplot_quote(parameter_label(down.key)) << "\n"

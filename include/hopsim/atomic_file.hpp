@@ -1,6 +1,6 @@
 // An output file that appears whole or not at all: written under a temporary
-// name beside the target and renamed on commit. A target that exists and is
-// not a regular file (a pipe, /dev/stdout, /dev/full) is written directly.
+// name beside the target and renamed on commit. Devices, descriptors and
+// pipes (/dev/stdout, /dev/full, /proc/self/fd/N, a FIFO) are written directly.
 #pragma once
 
 #include <cstdio>
@@ -22,7 +22,8 @@ class AtomicOutputFile {
   void commit_partial() noexcept;
 
  private:
-  std::string path_;
+  std::string path_;       // as the user gave it (for messages)
+  std::string target_;     // what is replaced on commit: the path with links resolved
   std::string temporary_;
   std::FILE* stream_ = nullptr;
   bool direct_ = false;

@@ -17,7 +17,6 @@
 #pragma once
 
 #include <limits>
-#include <memory>
 #include <string>
 #include <string_view>
 #include <utility>

@@ -13,8 +13,9 @@ struct Gait {
   std::string name;
   // Legs (0-based: SPEC's leg 1 is index 0) of virtual leg 0 and virtual leg 1.
   std::array<std::array<int, 2>, 2> pairs{};
-  // The body axis an alternating stance rocks it about (telemetry, docs):
-  // bound pitches (y), pace rolls (x), trot rocks about the diagonals.
+  // The body axis an alternating stance rocks it about: bound pitches (y),
+  // pace rolls (x), trot rocks about the diagonals. A planar robot cannot
+  // roll, so its controller refuses a gait that rocks about x.
   enum class RockingAxis { Diagonal, Roll, Pitch };
   RockingAxis rocking_axis = RockingAxis::Diagonal;
   // Foot centring: a pair whose hips sit off the body centre places its feet

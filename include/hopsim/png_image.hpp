@@ -1,4 +1,5 @@
-// RGB8 images in memory and as PNG files (libpng).
+// RGB8 images in memory and as PNG files. Decoding and the compact encoder
+// use libpng; frames use a faster encoder of our own (see PngCompression).
 #pragma once
 
 #include <cstdint>
@@ -15,13 +16,17 @@ struct RgbImage {
 };
 
 enum class PngCompression {
-  Fast,   // frames: SUB filter, runs and per-block Huffman codes (own encoder), ~2-3 ms at 640x480
+  // Frames: SUB filter, byte runs and per-block Huffman codes, written by our
+  // own deflate encoder; ~3 ms CPU at 640x480 where zlib's fastest level
+  // needs ~9 ms on the project's 2-core machine. Files ~15 % larger.
+  Fast,
   Small,  // files kept in the repository: libpng, zlib level 9, adaptive filters
 };
 
-// Encodes tightly packed RGB8 rows (top to bottom) as a PNG at `path`. The bytes go to a temporary file in the same
-// directory that is renamed onto `path` once complete, so no partial file is
-// ever visible under the final name. Identical pixels give identical bytes.
+// Encodes tightly packed RGB8 rows (top to bottom) as a PNG at `path`. The
+// bytes go to a temporary file in the same directory that is renamed onto
+// `path` once complete, so no partial file is ever visible under the final
+// name. Identical pixels give identical bytes.
 // Throws EnvironmentError naming the path when anything fails (no space,
 // missing directory, `path` is not a regular file); no temporary is left.
 void write_png(const std::string& path, int width, int height,

@@ -51,6 +51,7 @@ struct ControllerSpec {
   double thrust_offset = 0;  // m, added to l_s in the extension thrust (SPEC 3)
   double extension_force = 0;  // N, biped/quadruped: extra push while extending
   double retraction_force = 0; // N, biped/quadruped: slider force that lifts a leg (negative)
+  double flight_force_limit = 0;  // N, quadruped: cap on a flying leg's extension force
   double kx5 = 0;            // N s, quadruped 3D: stance speed term about x (eq. 5.15's k_x5)
   double yaw_kp = 0;         // N m/rad, quadruped: stance yaw servo stiffness
   double yaw_kd = 0;         // N m s/rad, quadruped: stance yaw servo damping

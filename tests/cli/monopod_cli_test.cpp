@@ -133,6 +133,18 @@ TEST_F(MonopodCli, UnwritableOutputsFailWithExitOne) {
   EXPECT_EQ(files(), std::vector<std::string>{}) << "nothing half-written";
 }
 
+TEST_F(MonopodCli, WritesThroughDevicesAndLinksWithoutReplacingThem) {
+  // Renaming a temporary onto /dev/stdout would replace the device link itself.
+  Result r = run("--duration 1 --summary-json /dev/stdout --quiet");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("\"robot\": \"monopod2d\""), std::string::npos) << r.out;
+  EXPECT_TRUE(fs::is_symlink("/dev/stdout"));
+  fs::create_symlink(dir_ / "target.json", dir_ / "link.json");
+  ASSERT_EQ(run("--duration 1 --summary-json link.json").exit_code, 0);
+  EXPECT_TRUE(fs::is_symlink(dir_ / "link.json"));
+  EXPECT_NE(slurp(dir_ / "target.json").find("\"robot\""), std::string::npos);
+}
+
 TEST_F(MonopodCli, SameCommandSameTelemetryBitForBit) {
   ASSERT_EQ(run("--dim 3 --duration 4 --perturb-seed 5 --csv a.csv").exit_code, 0);
   ASSERT_EQ(run("--dim 3 --duration 4 --perturb-seed 5 --csv b.csv").exit_code, 0);

@@ -8,7 +8,8 @@
 // --perturb-seed N`), widened by about their own width again: a change in the
 // laws moves these figures far more, rounding-level differences between
 // builds do not. Pace (3D) does not hold (SPEC 5: open problem; measured 20/20
-// falls within 3 s) and has no test here: it is reported, not guarded.
+// falls within 3 s at the default command, 2/20 even hopping in place) and has
+// no behaviour test here: it is reported, not guarded.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -40,22 +41,21 @@ class TouchdownWatcher final : public StepObserver {
 // How far apart (in steps) a pair's two feet land: for each touchdown of one
 // foot, the nearest touchdown of its partner.
 struct SyncStats {
-  long touchdowns = 0, within_one = 0, within_two = 0, max_gap = 0;
+  long touchdowns = 0, max_gap = 0;
 
   void add(const TouchdownWatcher& w, const Gait& gait) {
     for (const auto& pair : gait.pairs) {
-      for (long t : w.touchdowns[pair[0]]) {
-        long gap = 1 << 20;
-        for (long u : w.touchdowns[pair[1]]) gap = std::min(gap, std::abs(t - u));
-        ++touchdowns;
-        within_one += gap <= 1;
-        within_two += gap <= 2;
-        max_gap = std::max(max_gap, gap);
+      // Both ways round, so a foot that misses its partner's stance shows up.
+      for (const auto& [mine, partner] : {std::pair{pair[0], pair[1]}, std::pair{pair[1], pair[0]}}) {
+        for (long t : w.touchdowns[mine]) {
+          long gap = 1 << 20;
+          for (long u : w.touchdowns[partner]) gap = std::min(gap, std::abs(t - u));
+          ++touchdowns;
+          max_gap = std::max(max_gap, gap);
+        }
       }
     }
   }
-  double fraction_within_two() const { return touchdowns ? static_cast<double>(within_two) / touchdowns : 0; }
-  double fraction_within_one() const { return touchdowns ? static_cast<double>(within_one) / touchdowns : 0; }
 };
 
 struct Ensemble {
@@ -127,41 +127,60 @@ TEST(Quadruped, Trot3DHoldsForAMinuteInEveryPerturbedRun) {
   const RobotSpec spec = test::shipped_robot("quadruped3d.toml");
   const Ensemble e = run_ensemble(spec, "trot");
   expect_acceptance(e, spec);
-  // Measured 88-89 stances per pair in 60 s.
+  // Measured 87-89 stances per pair in 60 s.
   expect_pairs_alternate(e, 84);
-  // Measured 0.884-0.937 m/s for the 1.2 command (the k6 placement settles short of it).
-  EXPECT_ALL_IN(e, "speed_x_mean_mps", 0.83, 0.99);
-  // Measured pitch RMS 1.39-2.07 deg, roll RMS 1.21-1.90 deg: it trots nearly level.
-  EXPECT_ALL_IN(e, "pitch_rms_deg", 1.0, 2.8);
-  EXPECT_ALL_IN(e, "roll_rms_deg", 0.8, 2.6);
-  // Measured |yaw_end| <= 3.83 deg (yaw servo 100/30), |drift_y| <= 0.39 m.
-  EXPECT_LT(e.max_abs("yaw_end_deg"), 8);
-  EXPECT_LT(e.max_abs("drift_y_m"), 0.8);
-  // Measured apex 0.590-0.594 m, 0.340-0.344 s between touchdowns, 0.080 s stance per pair.
-  EXPECT_ALL_IN(e, "apex_median_m", 0.58, 0.60);
+  // Measured 0.992-1.076 m/s for the 1.2 command (the k6 placement settles short of it).
+  EXPECT_ALL_IN(e, "speed_x_mean_mps", 0.95, 1.12);
+  // Measured pitch RMS 0.38-0.44 deg, roll RMS 0.22-0.29 deg: it trots level.
+  EXPECT_ALL_IN(e, "pitch_rms_deg", 0.32, 0.50);
+  EXPECT_ALL_IN(e, "roll_rms_deg", 0.15, 0.36);
+  // Measured |yaw_end| <= 0.50 deg (stance yaw servo 100/30), |drift_y| <= 0.33 m.
+  EXPECT_LT(e.max_abs("yaw_end_deg"), 1.5);
+  EXPECT_LT(e.max_abs("drift_y_m"), 0.7);
+  // Measured apex 0.593-0.596 m, 0.340-0.344 s between touchdowns, 0.076-0.080 s stance per pair.
+  EXPECT_ALL_IN(e, "apex_median_m", 0.585, 0.605);
   EXPECT_ALL_IN(e, "hop_period_median_s", 0.33, 0.35);
   EXPECT_ALL_IN(e, "stance_time_median_s", 0.07, 0.09);
+}
+
+TEST(Quadruped, Trot3DHoldsAtTheDesignStepOf5msWithTheThesisStanceGainsAndACappedFlightForce) {
+  // At 5 ms the shipped k4 = 300 flips the stance torque's sign every step and
+  // the full flight force ks*(l_s + max) slams the slider through its stop:
+  // every run falls within 3.4 s. The thesis's k4 200, k5 40 and a 200 N cap hold.
+  const RobotSpec spec = test::shipped_robot("quadruped3d.toml", {{"sim.step", "0.005"},
+                                                                  {"controller.k4", "200"},
+                                                                  {"controller.k5", "40"},
+                                                                  {"controller.flight_force_limit", "200"}});
+  const Ensemble e = run_ensemble(spec, "trot");
+  expect_acceptance(e, spec);
+  expect_pairs_alternate(e, 80);  // measured 85-87
+  // Measured 0.930-0.984 m/s, pitch RMS 0.50-0.59 deg, |yaw_end| <= 0.58 deg, |drift_y| <= 0.41 m.
+  EXPECT_ALL_IN(e, "speed_x_mean_mps", 0.88, 1.03);
+  EXPECT_ALL_IN(e, "pitch_rms_deg", 0.42, 0.68);
+  EXPECT_LT(e.max_abs("yaw_end_deg"), 1.5);
+  EXPECT_LT(e.max_abs("drift_y_m"), 0.8);
 }
 
 TEST(Quadruped, Bound3DHoldsForAMinuteInEveryPerturbedRun) {
   const RobotSpec spec = test::shipped_robot("quadruped3d.toml");
   const Ensemble e = run_ensemble(spec, "bound");
+  // Seeds 1-20 hold; the bound is marginal beyond them (seeds 1-100: 4 falls, at 8.8-18.5 s).
   expect_acceptance(e, spec);
-  // Measured 83-84 stances per pair.
+  // Measured 83-85 stances per pair.
   expect_pairs_alternate(e, 80);
-  // Measured 1.119-1.131 m/s.
-  EXPECT_ALL_IN(e, "speed_x_mean_mps", 1.105, 1.145);
-  // Measured pitch RMS 9.07-9.39 deg, swinging to 18.4-20.1 deg (Raibert's bound: about +-20).
-  EXPECT_ALL_IN(e, "pitch_rms_deg", 8.7, 9.8);
-  EXPECT_ALL_IN(e, "pitch_max_abs_deg", 16.5, 22);
-  // The bound is mirror-symmetric about x-z: the initial roll and yaw spins die out.
-  // Measured roll RMS < 1e-12 deg, |yaw_end| < 1e-11 deg, |drift_y| <= 0.0025 m.
+  // Measured 1.109-1.125 m/s.
+  EXPECT_ALL_IN(e, "speed_x_mean_mps", 1.095, 1.14);
+  // Measured pitch RMS 9.41-9.90 deg, swinging to 20.3-21.6 deg (Raibert's bound: about +-20).
+  EXPECT_ALL_IN(e, "pitch_rms_deg", 8.9, 10.4);
+  EXPECT_ALL_IN(e, "pitch_max_abs_deg", 19, 23);
+  // Mirror-symmetric about x-z: the initial roll and yaw spins die out.
+  // Measured roll RMS < 3e-12 deg, |yaw_end| < 1e-11 deg, |drift_y| <= 0.006 m.
   EXPECT_LT(e.max("roll_rms_deg"), 0.1);
   EXPECT_LT(e.max_abs("yaw_end_deg"), 0.1);
-  EXPECT_LT(e.max_abs("drift_y_m"), 0.01);
-  // Measured apex 0.564-0.583 m (the body moves less than in the trot), period 0.356-0.368 s.
-  EXPECT_ALL_IN(e, "apex_median_m", 0.545, 0.60);
-  EXPECT_ALL_IN(e, "hop_period_median_s", 0.345, 0.38);
+  EXPECT_LT(e.max_abs("drift_y_m"), 0.02);
+  // Measured apex 0.569-0.581 m (the body rises less than in the trot), period 0.360-0.372 s.
+  EXPECT_ALL_IN(e, "apex_median_m", 0.555, 0.595);
+  EXPECT_ALL_IN(e, "hop_period_median_s", 0.35, 0.38);
 }
 
 TEST(Quadruped, Trot2DHoldsForAMinuteInEveryPerturbedRun) {
@@ -169,14 +188,14 @@ TEST(Quadruped, Trot2DHoldsForAMinuteInEveryPerturbedRun) {
   const Ensemble e = run_ensemble(spec, "trot");
   expect_acceptance(e, spec);
   expect_pairs_alternate(e, 84);  // measured 88-89
-  // Measured 0.930-1.008 m/s.
-  EXPECT_ALL_IN(e, "speed_x_mean_mps", 0.87, 1.07);
-  // Measured pitch mean 0.21-0.25 deg, RMS 0.41-0.43 deg: level.
-  EXPECT_ALL_IN(e, "pitch_rms_deg", 0.38, 0.46);
+  // Measured 0.928-0.987 m/s.
+  EXPECT_ALL_IN(e, "speed_x_mean_mps", 0.87, 1.05);
+  // Measured pitch RMS 0.408-0.424 deg: level.
+  EXPECT_ALL_IN(e, "pitch_rms_deg", 0.38, 0.45);
   // Planar by symmetry: nothing leaves the x-z plane.
   EXPECT_EQ(e.max_abs("drift_y_m"), 0);
   EXPECT_EQ(e.max("roll_rms_deg"), 0);
-  // Measured apex 0.591-0.594 m, period 0.336-0.344 s.
+  // Measured apex 0.591-0.594 m, period 0.340 s.
   EXPECT_ALL_IN(e, "apex_median_m", 0.58, 0.60);
   EXPECT_ALL_IN(e, "hop_period_median_s", 0.33, 0.35);
 }
@@ -184,17 +203,17 @@ TEST(Quadruped, Trot2DHoldsForAMinuteInEveryPerturbedRun) {
 TEST(Quadruped, Bound2DHoldsForAMinuteInEveryPerturbedRun) {
   const RobotSpec spec = test::shipped_robot("quadruped2d.toml");
   const Ensemble e = run_ensemble(spec, "bound");
-  expect_acceptance(e, spec);
+  expect_acceptance(e, spec);  // seeds 1-80: no fall
   expect_pairs_alternate(e, 80);  // measured 83-85
-  // Measured 1.112-1.125 m/s.
-  EXPECT_ALL_IN(e, "speed_x_mean_mps", 1.10, 1.14);
-  // Measured pitch RMS 9.54-10.02 deg, swinging to 20.3-21.6 deg, leaning back 4.2-5.0 deg on average.
-  EXPECT_ALL_IN(e, "pitch_rms_deg", 9.0, 10.5);
+  // Measured 1.110-1.122 m/s.
+  EXPECT_ALL_IN(e, "speed_x_mean_mps", 1.095, 1.14);
+  // Measured pitch RMS 9.47-9.80 deg, swinging to 20.2-21.9 deg, leaning back 4.0-5.1 deg on average.
+  EXPECT_ALL_IN(e, "pitch_rms_deg", 9.0, 10.3);
   EXPECT_ALL_IN(e, "pitch_max_abs_deg", 19, 23);
-  EXPECT_ALL_IN(e, "pitch_mean_deg", -5.8, -3.4);
-  // Measured apex 0.569-0.583 m, period 0.356-0.376 s.
+  EXPECT_ALL_IN(e, "pitch_mean_deg", -6.0, -3.1);
+  // Measured apex 0.568-0.583 m, period 0.358-0.376 s.
   EXPECT_ALL_IN(e, "apex_median_m", 0.555, 0.60);
-  EXPECT_ALL_IN(e, "hop_period_median_s", 0.345, 0.385);
+  EXPECT_ALL_IN(e, "hop_period_median_s", 0.345, 0.39);
 }
 
 TEST(Quadruped, PairsLandTheirTwoFeetTogether) {
@@ -205,23 +224,17 @@ TEST(Quadruped, PairsLandTheirTwoFeetTogether) {
   struct Case {
     const char* file;
     const char* gait;
-    long max_gap;              // steps; -1: not bounded (see the fractions)
-    double within_one, within_two;  // minimum fractions of touchdowns
+    long max_gap;  // steps between the two touchdowns of a pair
   };
   // Measured (5 runs x 60 s each): bound 2D/3D every touchdown in the same
-  // step; trot 2D all within 1 step; trot 3D 86.4 % within 1, 98.5 % within 2
-  // (the rest: a foot that lands alone or misses a stance, gap up to 73 steps).
-  for (const Case& c : {Case{"quadruped2d.toml", "bound", 0, 1, 1}, Case{"quadruped3d.toml", "bound", 0, 1, 1},
-                        Case{"quadruped2d.toml", "trot", 1, 1, 1}, Case{"quadruped3d.toml", "trot", -1, 0.80, 0.97}}) {
+  // step; trot 2D and 3D all within 1 step (about half in the same step).
+  for (const Case& c : {Case{"quadruped2d.toml", "bound", 0}, Case{"quadruped3d.toml", "bound", 0},
+                        Case{"quadruped2d.toml", "trot", 1}, Case{"quadruped3d.toml", "trot", 1}}) {
     SCOPED_TRACE(std::string(c.file) + " " + c.gait);
     const Ensemble e = run_ensemble(test::shipped_robot(c.file), c.gait, 5, 60);
     EXPECT_EQ(e.falls, 0);
-    EXPECT_GT(e.sync.touchdowns, 5 * 2 * 80);  // both pairs, ~84-89 stances each per run
-    if (c.max_gap >= 0) {
-      EXPECT_LE(e.sync.max_gap, c.max_gap);
-    }
-    EXPECT_GE(e.sync.fraction_within_one(), c.within_one);
-    EXPECT_GE(e.sync.fraction_within_two(), c.within_two);
+    EXPECT_GT(e.sync.touchdowns, 5 * 4 * 80);  // four feet, ~84-89 stances each per run
+    EXPECT_LE(e.sync.max_gap, c.max_gap);
   }
 }
 

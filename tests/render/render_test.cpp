@@ -1,6 +1,7 @@
-// Rendering library tests. Images are checked after a round trip through
-// PNG files, as users get them: a fixed synthetic robot (red box body,
-// capsule leg and slider, a sphere foot) seen by the monopod's camera.
+// Rendering library tests. The picture checks use images decoded from PNG
+// files, as users get them: a fixed synthetic robot (red box body, capsule
+// leg and slider, a sphere foot) seen by the monopod's camera. Comparisons
+// between renders use the pixels directly.
 
 #include <gtest/gtest.h>
 #include <sys/resource.h>

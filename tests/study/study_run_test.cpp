@@ -89,6 +89,7 @@ TEST_F(StudyDirectory, AKilledStudyResumesToTheSameTable) {
 }
 
 TEST_F(StudyDirectory, FourShardsWithGnuParallelMergeToTheUnshardedRun) {
+  if (!test::on_path("parallel")) GTEST_SKIP() << "GNU parallel is not installed";
   const std::string study = "thesis_figure_3_1.toml --duration 3 --jobs 1";
   const auto sharded =
       shell("parallel --halt now,fail=1 " + hopsweep() + " " + study + " --out fig.csv --shard {}/4 ::: 0 1 2 3");
@@ -133,6 +134,7 @@ TEST_F(StudyDirectory, GridsGetAMarkdownMatrixAndAPngMap) {
   const std::string md = test::slurp(dir_ / "fig.md");
   EXPECT_NE(md.find("| 8000 |"), std::string::npos);
   EXPECT_NE(md.find("pitch_ok"), std::string::npos);
+  if (!test::on_path("gnuplot")) GTEST_SKIP() << "gnuplot is not installed: no map to check";
   const std::string png = test::slurp(dir_ / "fig.png");
   ASSERT_GE(png.size(), 8u) << "no map (is gnuplot installed?)";
   EXPECT_EQ(png.substr(1, 3), "PNG");

@@ -24,6 +24,10 @@ struct CommandResult {
   std::string out, err;
 };
 
+inline bool on_path(const std::string& tool) {
+  return std::system(("command -v " + tool + " > /dev/null 2>&1").c_str()) == 0;
+}
+
 inline std::string slurp(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream text;
