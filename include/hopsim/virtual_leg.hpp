@@ -33,9 +33,9 @@ AxisPair hip_torque_for_foot_force(const Vec2& force, double radius);
 
 // A pure yaw couple from two standing feet: equal and opposite horizontal
 // forces, perpendicular to the line between the feet, so no net force and no
-// roll or pitch torque on the body. offset_a is foot a's position relative to
-// the pair's centre (foot b sits at -offset_a). Returns the hip torques of
-// legs a and b. A zero offset yields zero torques.
+// roll or pitch torque on the body. offset_a is leg a's lever arm from the
+// pair's centre (leg b's is -offset_a; the controller uses the hips'
+// offsets). Returns the hip torques of legs a and b; a zero offset gives zero.
 std::array<AxisPair, 2> yaw_couple_hip_torques(double yaw_moment, const Vec2& offset_a, double radius);
 
 // The yaw moment about the body centre of the horizontal foot forces that
