@@ -15,6 +15,13 @@ Command MonopodController::update(const Estimate& e) {
   Command command;
   command.velocity_desired = command_.desired_velocity(e.position, gains.max_speed);
 
+  // In 3D the laws run in the heading frame, where the hip axes point: the
+  // monopod cannot servo yaw, and world-frame placement on a yawed body
+  // feeds the yaw back until it falls (every 3D run within 200 s).
+  const double yaw = spec_.dim == 3 ? e.angles.yaw : 0.0;
+  const std::array<double, 2> v = rotate_about_z({e.velocity[0], e.velocity[1]}, -yaw);
+  const std::array<double, 2> v_des = rotate_about_z(command.velocity_desired, -yaw);
+
   // Per hip axis: the body angle it balances, and the velocity it controls.
   // About x the reference's convention uses roll and -v_y, and so -v_y_des
   // (it forgot that negation, and went -y when told +y).
@@ -22,8 +29,8 @@ Command MonopodController::update(const Estimate& e) {
     double body_angle, body_rate, velocity, velocity_desired;
   };
   const std::array<Axis, 2> axes = {{
-      {e.angles.pitch, e.angle_rates[1], e.velocity[0], command.velocity_desired[0]},
-      {e.angles.roll, e.angle_rates[0], -e.velocity[1], -command.velocity_desired[1]},
+      {e.angles.pitch, e.angle_rates[1], v[0], v_des[0]},
+      {e.angles.roll, e.angle_rates[0], -v[1], -v_des[1]},
   }};
   const double max_angle = spec_.leg.angle_limit_deg * std::numbers::pi / 180;
   LegCommand& out = command.legs[0];

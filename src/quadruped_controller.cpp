@@ -10,15 +10,6 @@
 
 namespace hopsim {
 
-namespace {
-
-Vec2 rotate(const Vec2& v, double angle) {
-  const double c = std::cos(angle), s = std::sin(angle);
-  return {c * v[0] - s * v[1], s * v[0] + c * v[1]};
-}
-
-}  // namespace
-
 QuadrupedController::QuadrupedController(const RobotSpec& spec, const MotionCommand& command, const Gait& gait)
     : spec_(spec),
       command_(command),
@@ -57,8 +48,8 @@ Command QuadrupedController::update(const Estimate& e) {
   // Laws run in the heading frame: the feet go where the body faces.
   Frame f;
   const double yaw = spec_.dim == 3 ? e.angles.yaw : 0.0;
-  f.velocity = rotate({e.velocity[0], e.velocity[1]}, -yaw);
-  f.velocity_desired = rotate(command.velocity_desired, -yaw);
+  f.velocity = rotate_about_z({e.velocity[0], e.velocity[1]}, -yaw);
+  f.velocity_desired = rotate_about_z(command.velocity_desired, -yaw);
   f.max_angle = spec_.leg.angle_limit_deg * std::numbers::pi / 180;
   if (machine_.active_in_stance())
     stand(e, f, active, command);
@@ -84,7 +75,7 @@ void QuadrupedController::fly(const Estimate& e, const Frame& f, const VirtualLe
   target[kAxisX] = axis_count_ == 2
                        ? hip_target_for_world_angle(world_leg_angle_about_x(q[1], r), e.angles.roll, f.max_angle)
                        : 0.0;
-  const Vec2 p_world = rotate(p, spec_.dim == 3 ? e.angles.yaw : 0.0);
+  const Vec2 p_world = rotate_about_z(p, spec_.dim == 3 ? e.angles.yaw : 0.0);
   out.foot_placement = {p_world[0], p_world[1]};
   for (int i = 0; i < 2; ++i) {
     const int leg = pair.legs[i];

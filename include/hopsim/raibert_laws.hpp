@@ -2,9 +2,15 @@
 // state, so each is unit-tested on hand-computed cases.
 #pragma once
 
+#include <array>
+
 #include "hopsim/contact_phase.hpp"
 
 namespace hopsim {
+
+// A horizontal vector turned by angle (rad) about z; with -yaw it takes a
+// world velocity into the heading frame, where the hip axes point.
+std::array<double, 2> rotate_about_z(const std::array<double, 2>& v, double angle);
 
 // Desired velocity toward a target position, per axis:
 // v_des = clamp(P_des - p, -v_max, v_max).

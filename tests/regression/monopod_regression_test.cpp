@@ -88,16 +88,19 @@ TEST(Monopod2D, HopsForwardForAMinuteInEveryPerturbedRun) {
 TEST(Monopod3D, HopsForwardForAMinuteInEveryPerturbedRun) {
   const Ensemble e = run_ensemble(test::shipped_robot("monopod3d.toml"), 20, 60, velocity(1.2));
   EXPECT_EQ(e.falls, 0);
-  // Measured 0.6156-0.6199 m.
+  // Measured 0.6149-0.6198 m.
   EXPECT_ALL_IN(e, "apex_median_m", 0.610, 0.626);
-  // Measured -3.58 to -3.53 deg.
-  EXPECT_ALL_IN(e, "pitch_mean_deg", -3.65, -3.45);
-  // Measured 0.567-0.623 m/s: spins about all axes give some yaw, which the laws do not servo.
-  EXPECT_ALL_IN(e, "speed_x_mean_mps", 0.52, 0.66);
-  // Measured |v_y| <= 0.029 m/s and roll RMS <= 0.46 deg.
-  EXPECT_ALL_IN(e, "speed_y_mean_mps", -0.06, 0.06);
-  EXPECT_ALL_IN(e, "roll_rms_deg", 0.0, 0.9);
-  // Measured 0.4725-0.48 s.
+  // Measured 0.6233-0.6267 m/s along x, |v_y| <= 0.0011 m/s, |drift| <= 0.06 m: the
+  // laws run in the heading frame, so it goes where it is told while its body
+  // yaws freely (nothing servos yaw; measured up to 45 deg after 60 s).
+  EXPECT_ALL_IN(e, "speed_x_mean_mps", 0.615, 0.635);
+  EXPECT_ALL_IN(e, "speed_y_mean_mps", -0.01, 0.01);
+  EXPECT_ALL_IN(e, "drift_y_m", -0.12, 0.12);
+  // Measured -3.57 to -3.02 deg pitch, roll RMS <= 1.98 deg: a yawed body
+  // leans back partly about its own x axis.
+  EXPECT_ALL_IN(e, "pitch_mean_deg", -3.70, -2.80);
+  EXPECT_ALL_IN(e, "roll_rms_deg", 0.0, 2.6);
+  // Measured 0.47-0.48 s.
   EXPECT_ALL_IN(e, "hop_period_median_s", 0.465, 0.485);
 }
 
@@ -105,15 +108,15 @@ TEST(Monopod3D, GoesWhereItIsToldAlongY) {
   // The reference went -y when told +y (its y placement did not negate v_y_des).
   const Ensemble e = run_ensemble(test::shipped_robot("monopod3d.toml"), 5, 20, velocity(0, 1.2));
   EXPECT_EQ(e.falls, 0);
-  // Measured 0.617-0.626 m/s along +y (seeds 1-5, 20 s), the same gait as along x turned;
-  // |v_x| <= 0.064 m/s, from the yaw the spins leave (the laws have no yaw term).
-  EXPECT_ALL_IN(e, "speed_y_mean_mps", 0.58, 0.66);
-  EXPECT_ALL_IN(e, "speed_x_mean_mps", -0.10, 0.10);
-  // Told -y, it goes -y (measured -0.624 to -0.614 m/s).
+  // Measured 0.623-0.628 m/s along +y (seeds 1-5, 20 s), the same gait as along x
+  // turned, and |v_x| <= 0.001 m/s.
+  EXPECT_ALL_IN(e, "speed_y_mean_mps", 0.615, 0.635);
+  EXPECT_ALL_IN(e, "speed_x_mean_mps", -0.01, 0.01);
+  // Told -y, it goes -y (measured -0.628 to -0.623 m/s).
   const Ensemble backward = run_ensemble(test::shipped_robot("monopod3d.toml"), 5, 20, velocity(0, -1.2));
   EXPECT_EQ(backward.falls, 0);
-  EXPECT_ALL_IN(backward, "speed_y_mean_mps", -0.66, -0.58);
-  EXPECT_ALL_IN(backward, "speed_x_mean_mps", -0.10, 0.10);
+  EXPECT_ALL_IN(backward, "speed_y_mean_mps", -0.635, -0.615);
+  EXPECT_ALL_IN(backward, "speed_x_mean_mps", -0.01, 0.01);
 }
 
 TEST(Monopod2D, ReferenceSettingsReproduceTheReferenceCode) {

@@ -93,10 +93,14 @@ TEST_P(Soak, HoldsForAnHourWithFlatCostAndMemory) {
 
 INSTANTIATE_TEST_SUITE_P(EveryRobotAndGait, Soak,
                          testing::Values(SoakCase{"monopod2d.toml", ""}, SoakCase{"monopod3d.toml", ""},
-                                         SoakCase{"biped.toml", ""}),
+                                         SoakCase{"biped.toml", ""}, SoakCase{"quadruped3d.toml", "trot"},
+                                         SoakCase{"quadruped3d.toml", "bound"}, SoakCase{"quadruped2d.toml", "trot"},
+                                         SoakCase{"quadruped2d.toml", "bound"}),
+                         // Pace is left out: it does not hold for a minute (README, Quadruped).
                          [](const auto& info) {
                            std::string name = info.param.robot_file;
-                           name = name.substr(0, name.find('.')) + info.param.gait;
+                           name = name.substr(0, name.find('.')) + "_" + info.param.gait;
+                           if (name.back() == '_') name.pop_back();
                            return name;
                          });
 
