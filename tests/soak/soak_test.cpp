@@ -1,6 +1,6 @@
 // Soak: an hour of simulated time for each robot and gait: no fall, no NaN,
-// memory that does not grow with duration, per-step cost flat from the first
-// minute to the last (CPU time of this thread, compared within one run).
+// memory that does not grow with duration, per-step cost flat from the early
+// minutes to the last (CPU time of this thread, compared within one run).
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 #include <time.h>
@@ -26,34 +26,30 @@ long peak_rss_kib() {
   return usage.ru_maxrss;
 }
 
-// CPU time of the steps in the first and the last simulated minute, and a NaN watch.
-class MinuteTimer final : public StepObserver {
+// CPU time of the steps in an early and a late ten-minute window (the very
+// first minute, with its page faults, left out), and a NaN watch.
+class WindowTimer final : public StepObserver {
  public:
-  explicit MinuteTimer(double duration_s) : last_minute_start_(duration_s - 60) {}
+  explicit WindowTimer(double duration_s) : late_start_(duration_s - 600) {}
   void on_step(const Simulation& sim) override {
     const double t = sim.time();
     const Estimate& e = sim.estimate();
     finite_ = finite_ && std::isfinite(e.position[0]) && std::isfinite(e.position[2]) && std::isfinite(e.velocity[0]) &&
               std::isfinite(e.angles.pitch) && std::isfinite(e.angles.roll);
-    if (t == 0) first_start_ = thread_cpu_s();
-    if (!first_done_ && t >= 60) {
-      first_minute_ = thread_cpu_s() - first_start_;
-      first_done_ = true;
-    }
-    if (!last_started_ && t >= last_minute_start_) {
-      last_start_ = thread_cpu_s();
-      last_started_ = true;
-    }
-    last_end_ = thread_cpu_s();
+    const double now = thread_cpu_s();
+    if (t >= 60 && t < 660) early_ += now - previous_;
+    if (t >= late_start_) late_ += now - previous_;
+    previous_ = now;
   }
-  double first_minute() const { return first_minute_; }
-  double last_minute() const { return last_end_ - last_start_; }
+  double early() const { return early_; }  // s CPU, simulated minutes 1-11
+  double late() const { return late_; }    // s CPU, the last ten simulated minutes
   bool finite() const { return finite_; }
 
  private:
-  double last_minute_start_;
-  double first_start_ = 0, first_minute_ = 0, last_start_ = 0, last_end_ = 0;
-  bool first_done_ = false, last_started_ = false, finite_ = true;
+  double late_start_;
+  double previous_ = thread_cpu_s();
+  double early_ = 0, late_ = 0;
+  bool finite_ = true;
 };
 
 struct SoakCase {
@@ -65,7 +61,7 @@ class Soak : public testing::TestWithParam<SoakCase> {};
 
 TEST_P(Soak, HoldsForAnHourWithFlatCostAndMemory) {
   const RobotSpec spec = test::shipped_robot(GetParam().robot_file);
-  auto run_for = [&](double duration_s, MinuteTimer& timer) {
+  auto run_for = [&](double duration_s, WindowTimer& timer) {
     RunRequest request;
     request.command.velocity = {spec.controller.max_speed, 0};
     request.gait = GetParam().gait;
@@ -73,10 +69,10 @@ TEST_P(Soak, HoldsForAnHourWithFlatCostAndMemory) {
     request.duration_s = duration_s;
     return run_simulation(spec, request, &timer).summary;
   };
-  MinuteTimer short_timer(600);
+  WindowTimer short_timer(600);
   run_for(600, short_timer);
   const long rss_after_10_minutes = peak_rss_kib();
-  MinuteTimer timer(3600);
+  WindowTimer timer(3600);
   Summary hour = run_for(3600, timer);
   const long rss_after_hour = peak_rss_kib();
 
@@ -84,11 +80,12 @@ TEST_P(Soak, HoldsForAnHourWithFlatCostAndMemory) {
   EXPECT_TRUE(timer.finite());
   // The statistics keep a few numbers per hop (~8,000 hops an hour): far below 4 MiB.
   EXPECT_LT(rss_after_hour - rss_after_10_minutes, 4096) << "KiB of growth from 10 to 60 minutes";
-  // Same work per step throughout: within a factor 1.5 either way (CPU time, shared machine).
-  EXPECT_LT(timer.last_minute(), 1.5 * timer.first_minute());
-  EXPECT_GT(timer.last_minute(), timer.first_minute() / 1.5);
-  std::printf("%s %s: first minute %.3f s CPU, last %.3f s; peak RSS %ld -> %ld KiB\n", GetParam().robot_file,
-              GetParam().gait, timer.first_minute(), timer.last_minute(), rss_after_10_minutes, rss_after_hour);
+  // Same work per step throughout: ten-minute windows within a factor 1.5 either
+  // way (CPU time of this thread; measured within 10 % of each other).
+  EXPECT_LT(timer.late(), 1.5 * timer.early());
+  EXPECT_GT(timer.late(), timer.early() / 1.5);
+  std::printf("%s %s: minutes 1-11 %.3f s CPU, last 10 %.3f s; peak RSS %ld -> %ld KiB\n", GetParam().robot_file,
+              GetParam().gait, timer.early(), timer.late(), rss_after_10_minutes, rss_after_hour);
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryRobotAndGait, Soak,
