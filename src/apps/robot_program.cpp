@@ -43,7 +43,7 @@ struct Options {
   std::vector<std::string> sets;
   std::string csv_path;
   std::string summary_json_path;
-  std::optional<unsigned long> perturb_seed;
+  std::optional<long long> perturb_seed;
   double perturb_amplitude = 0.01;
   bool list_columns = false;
   bool quiet = false;
@@ -207,6 +207,8 @@ int run(const RobotProgram& program, const Options& o) {
     throw InputError("--duration " + show(o.duration) + ": must be in (0, 1e6] s");
   if (!std::isfinite(o.perturb_amplitude) || o.perturb_amplitude < 0 || o.perturb_amplitude > 10)
     throw InputError("--perturb-amplitude " + show(o.perturb_amplitude) + ": must be in [0, 10] rad/s");
+  if (o.perturb_seed && *o.perturb_seed < 0)
+    throw InputError("--perturb-seed " + std::to_string(*o.perturb_seed) + ": must be a whole number >= 0");
   const MotionCommand command = motion_command(o, spec);
   const FrameRecorderOptions frames = frame_options(o, spec);
   if (!o.replay_path.empty() && !frames.records())
@@ -224,7 +226,7 @@ int run(const RobotProgram& program, const Options& o) {
 
   RunRequest request;
   request.command = command;
-  if (o.perturb_seed) request.initial = perturbed_start(spec.dim, *o.perturb_seed, o.perturb_amplitude);
+  if (o.perturb_seed) request.initial = perturbed_start(spec.dim, static_cast<std::uint64_t>(*o.perturb_seed), o.perturb_amplitude);
   if (!program.gaits.empty()) request.gait = o.gait;
   request.duration_s = o.duration;
 

@@ -76,6 +76,20 @@ TEST(Simulation, NoAttitudeControlFallsAndSaysWhy) {
   EXPECT_TRUE(reason.find("pitch") != std::string::npos || reason.find("body touched") != std::string::npos) << reason;
 }
 
+TEST(Simulation, LeavingTheSaneEnvelopeStopsTheRunAsAFall) {
+  // ODE flings some fallen robots upward at tens of m/s: a body 25 m up is
+  // stopped at once, with the reason, instead of integrated to the end.
+  InitialConditions launched;
+  launched.position_offset = {0, 0, 25};
+  Simulation sim(test::shipped_robot("monopod2d.toml"), forward(1.2), launched);
+  EXPECT_FALSE(sim.step());
+  EXPECT_TRUE(sim.fall().fell);
+  EXPECT_EQ(sim.fall().time, 0);
+  EXPECT_NE(sim.fall().reason.find("envelope"), std::string::npos) << sim.fall().reason;
+  EXPECT_FALSE(sim.step()) << "a fallen run takes no more steps";
+  EXPECT_EQ(sim.steps(), 0);
+}
+
 std::string telemetry_of(const RobotSpec& spec) {
   std::FILE* file = std::tmpfile();
   TelemetryWriter writer(file, spec.leg_count());

@@ -1,0 +1,81 @@
+// A fixture for the programs as a user meets them: each test runs in its own
+// temporary directory; bad input must exit 2 with one line and write nothing.
+#pragma once
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "test_support.hpp"
+
+namespace hopsim {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+// Runs a HopSim program in a fresh temporary directory and captures what it says.
+class ProgramCli : public testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::path(testing::TempDir()) / ("hopsim_cli_" + std::to_string(::getpid()) + "_" +
+                                           testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  static std::string slurp(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+  }
+
+  Result run(const std::string& args, const std::string& program = "monopod") {
+    std::string command = "cd '" + dir_.string() + "' && '" + test::program(program) + "' " + args +
+                          " > stdout.txt 2> stderr.txt";
+    int status = std::system(command.c_str());
+    Result r;
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = slurp(dir_ / "stdout.txt");
+    r.err = slurp(dir_ / "stderr.txt");
+    fs::remove(dir_ / "stdout.txt");
+    fs::remove(dir_ / "stderr.txt");
+    return r;
+  }
+
+  // Bad input: exit 2, one line on stderr naming the problem, no output file.
+  void expect_rejected(const std::string& args, const std::string& names, const std::string& program = "monopod") {
+    Result r = run(args + " --csv out.csv --summary-json out.json", program);
+    EXPECT_EQ(r.exit_code, 2) << program << " " << args << "\n" << r.err;
+    EXPECT_NE(r.err.find(names), std::string::npos) << args << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(fs::exists(dir_ / "out.csv")) << args;
+    EXPECT_FALSE(fs::exists(dir_ / "out.json")) << args;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+    fs::remove(dir_ / "out.csv");  // so one failure does not cascade into the next case
+    fs::remove(dir_ / "out.json");
+  }
+
+  std::vector<std::string> files() const {
+    std::vector<std::string> names;
+    for (const auto& entry : fs::directory_iterator(dir_)) names.push_back(entry.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+  }
+
+  fs::path dir_;
+};
+
+}  // namespace hopsim
