@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "ensemble.hpp"
 #include "hopsim/run.hpp"
 #include "hopsim/telemetry.hpp"
 #include "test_support.hpp"
@@ -22,45 +23,13 @@
 namespace hopsim {
 namespace {
 
-struct Ensemble {
-  int falls = 0;
-  std::vector<Summary> summaries;
-
-  std::vector<double> values(const std::string& key) const {
-    std::vector<double> out;
-    for (const auto& s : summaries) out.push_back(s.number(key));
-    return out;
-  }
-  double min(const std::string& key) const { auto v = values(key); return *std::min_element(v.begin(), v.end()); }
-  double max(const std::string& key) const { auto v = values(key); return *std::max_element(v.begin(), v.end()); }
-};
-
-// The executables' default command: run forward at the file's v_max.
-MotionCommand default_command(const RobotSpec& spec) {
-  MotionCommand c;
-  c.velocity = {spec.controller.max_speed, 0};
-  return c;
-}
+using test::Ensemble;
+using test::forward_at_max_speed;
+using test::telemetry_bytes;
 
 Ensemble run_ensemble(const RobotSpec& spec, int runs, double duration_s) {
-  Ensemble e;
-  for (int seed = 1; seed <= runs; ++seed) {
-    RunRequest request;
-    request.command = default_command(spec);
-    request.initial = perturbed_start(spec.dim, seed, 0.01);
-    request.duration_s = duration_s;
-    Summary s = run_simulation(spec, request).summary;
-    if (s.number("fell") > 0) ++e.falls;
-    e.summaries.push_back(std::move(s));
-  }
-  return e;
+  return test::run_ensemble(spec, test::forward_run(spec, duration_s), runs);
 }
-
-#define EXPECT_ALL_IN(ensemble, key, low, high)   \
-  do {                                            \
-    EXPECT_GE((ensemble).min(key), low) << key;   \
-    EXPECT_LE((ensemble).max(key), high) << key;  \
-  } while (0)
 
 void expect_alternating(const Ensemble& e, long min_stances) {
   for (size_t i = 0; i < e.summaries.size(); ++i) {
@@ -138,7 +107,7 @@ TEST(Biped, LegStatesCycleAndTheRestingFootStaysUp) {
   for (int seed : {1, 2, 3}) {
     GaitWatcher watcher;
     RunRequest request;
-    request.command = default_command(spec);
+    request.command = forward_at_max_speed(spec);
     request.initial = perturbed_start(spec.dim, seed, 0.01);
     request.duration_s = 30;
     const Summary s = run_simulation(spec, request, &watcher).summary;
@@ -151,26 +120,10 @@ TEST(Biped, LegStatesCycleAndTheRestingFootStaysUp) {
   }
 }
 
-std::string telemetry_bytes(const RobotSpec& spec, const RunRequest& request) {
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::tmpfile(), &std::fclose);
-  EXPECT_NE(file, nullptr);
-  if (!file) return {};
-  {
-    TelemetryWriter writer(file.get(), spec.leg_count());
-    run_simulation(spec, request, &writer);
-  }
-  std::fflush(file.get());
-  std::rewind(file.get());
-  std::string bytes;
-  char buffer[1 << 16];
-  for (size_t n; (n = std::fread(buffer, 1, sizeof buffer, file.get())) > 0;) bytes.append(buffer, n);
-  return bytes;
-}
-
 TEST(Biped, SameRunTwiceGivesIdenticalTelemetry) {
   const RobotSpec spec = test::shipped_robot("biped.toml");
   RunRequest request;
-  request.command = default_command(spec);
+  request.command = forward_at_max_speed(spec);
   request.initial = perturbed_start(spec.dim, 7, 0.01);
   request.duration_s = 20;
   const std::string first = telemetry_bytes(spec, request);

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "ensemble.hpp"
 #include "hopsim/gait.hpp"
 #include "hopsim/run.hpp"
 #include "hopsim/telemetry.hpp"
@@ -58,50 +59,25 @@ struct SyncStats {
   }
 };
 
-struct Ensemble {
-  int falls = 0;
-  std::vector<Summary> summaries;
+// A perturbed ensemble and how far apart its pairs' feet landed.
+struct Ensemble : test::Ensemble {
   SyncStats sync;
-
-  std::vector<double> values(const std::string& key) const {
-    std::vector<double> out;
-    for (const auto& s : summaries) out.push_back(s.number(key));
-    return out;
-  }
-  double min(const std::string& key) const { auto v = values(key); return *std::min_element(v.begin(), v.end()); }
-  double max(const std::string& key) const { auto v = values(key); return *std::max_element(v.begin(), v.end()); }
-  double max_abs(const std::string& key) const { return std::max(std::abs(min(key)), std::abs(max(key))); }
 };
 
-// The executable's default command: run forward at the file's v_max.
-MotionCommand default_command(const RobotSpec& spec) {
-  MotionCommand c;
-  c.velocity = {spec.controller.max_speed, 0};
-  return c;
-}
+using test::forward_at_max_speed;
+using test::telemetry_bytes;
 
 Ensemble run_ensemble(const RobotSpec& spec, const std::string& gait, int runs = 20, double duration_s = 60) {
+  std::vector<std::unique_ptr<TouchdownWatcher>> watchers;
   Ensemble e;
-  for (int seed = 1; seed <= runs; ++seed) {
-    RunRequest request;
-    request.command = default_command(spec);
-    request.initial = perturbed_start(spec.dim, seed, 0.01);
-    request.gait = gait;
-    request.duration_s = duration_s;
-    TouchdownWatcher watcher;
-    Summary s = run_simulation(spec, request, &watcher).summary;
-    if (s.number("fell") > 0) ++e.falls;
-    e.sync.add(watcher, gait_named(gait));
-    e.summaries.push_back(std::move(s));
-  }
+  static_cast<test::Ensemble&>(e) =
+      test::run_ensemble(spec, test::forward_run(spec, duration_s, gait), runs, 0.01, [&](int) {
+        watchers.push_back(std::make_unique<TouchdownWatcher>());
+        return watchers.back().get();
+      });
+  for (const auto& watcher : watchers) e.sync.add(*watcher, gait_named(gait));
   return e;
 }
-
-#define EXPECT_ALL_IN(ensemble, key, low, high)  \
-  do {                                           \
-    EXPECT_GE((ensemble).min(key), low) << key;  \
-    EXPECT_LE((ensemble).max(key), high) << key; \
-  } while (0)
 
 // The acceptance: forward faster than 0.5 m/s and no faster than the
 // command + 20 %, yaw at the end within 15 deg, lateral drift under 1 m.
@@ -238,27 +214,11 @@ TEST(Quadruped, PairsLandTheirTwoFeetTogether) {
   }
 }
 
-std::string telemetry_bytes(const RobotSpec& spec, const RunRequest& request) {
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::tmpfile(), &std::fclose);
-  EXPECT_NE(file, nullptr);
-  if (!file) return {};
-  {
-    TelemetryWriter writer(file.get(), spec.leg_count());
-    run_simulation(spec, request, &writer);
-  }
-  std::fflush(file.get());
-  std::rewind(file.get());
-  std::string bytes;
-  char buffer[1 << 16];
-  for (size_t n; (n = std::fread(buffer, 1, sizeof buffer, file.get())) > 0;) bytes.append(buffer, n);
-  return bytes;
-}
-
 TEST(Quadruped, SameRunTwiceGivesIdenticalTelemetry) {
   for (const std::string gait : {"trot", "pace", "bound"}) {
     const RobotSpec spec = test::shipped_robot("quadruped3d.toml");
     RunRequest request;
-    request.command = default_command(spec);
+    request.command = forward_at_max_speed(spec);
     request.initial = perturbed_start(spec.dim, 7, 0.01);
     request.gait = gait;
     request.duration_s = 10;

@@ -9,50 +9,24 @@
 // rounding-level differences between compilers do not.
 #include <gtest/gtest.h>
 
-#include <algorithm>
-#include <cmath>
-#include <numeric>
 #include <string>
 #include <vector>
 
+#include "ensemble.hpp"
 #include "hopsim/run.hpp"
 #include "test_support.hpp"
 
 namespace hopsim {
 namespace {
 
-struct Ensemble {
-  int runs = 0;
-  int falls = 0;
-  std::vector<Summary> summaries;
-
-  std::vector<double> values(const std::string& key) const {
-    std::vector<double> out;
-    for (const auto& s : summaries) out.push_back(s.number(key));
-    return out;
-  }
-  double min(const std::string& key) const { auto v = values(key); return *std::min_element(v.begin(), v.end()); }
-  double max(const std::string& key) const { auto v = values(key); return *std::max_element(v.begin(), v.end()); }
-  double mean(const std::string& key) const {
-    auto v = values(key);
-    return std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
-  }
-};
+using test::Ensemble;
 
 Ensemble run_ensemble(const RobotSpec& spec, int runs, double duration_s, MotionCommand command,
                       double amplitude = 0.01) {
-  Ensemble e;
-  for (int seed = 1; seed <= runs; ++seed) {
-    RunRequest request;
-    request.command = command;
-    request.initial = perturbed_start(spec.dim, seed, amplitude);
-    request.duration_s = duration_s;
-    Summary s = run_simulation(spec, request).summary;
-    ++e.runs;
-    if (s.number("fell") > 0) ++e.falls;
-    e.summaries.push_back(std::move(s));
-  }
-  return e;
+  RunRequest request;
+  request.command = command;
+  request.duration_s = duration_s;
+  return test::run_ensemble(spec, request, runs, amplitude);
 }
 
 MotionCommand velocity(double vx, double vy = 0) {
@@ -60,12 +34,6 @@ MotionCommand velocity(double vx, double vy = 0) {
   c.velocity = {vx, vy};
   return c;
 }
-
-#define EXPECT_ALL_IN(ensemble, key, low, high)   \
-  do {                                            \
-    EXPECT_GE((ensemble).min(key), low) << key;   \
-    EXPECT_LE((ensemble).max(key), high) << key;  \
-  } while (0)
 
 TEST(Monopod2D, HopsForwardForAMinuteInEveryPerturbedRun) {
   const Ensemble e = run_ensemble(test::shipped_robot("monopod2d.toml"), 20, 60, velocity(1.2));

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <string>
 
+#include "ensemble.hpp"
 #include "hopsim/ode_runtime.hpp"
 #include "hopsim/run.hpp"
 #include "hopsim/telemetry.hpp"
@@ -91,19 +92,10 @@ TEST(Simulation, LeavingTheSaneEnvelopeStopsTheRunAsAFall) {
 }
 
 std::string telemetry_of(const RobotSpec& spec) {
-  std::FILE* file = std::tmpfile();
-  TelemetryWriter writer(file, spec.leg_count());
   RunRequest request;
   request.command = forward(1.0);
   request.duration_s = 3;
-  run_simulation(spec, request, &writer);
-  std::fflush(file);
-  std::rewind(file);
-  std::string bytes;
-  char buffer[1 << 14];
-  for (size_t n; (n = std::fread(buffer, 1, sizeof buffer, file)) > 0;) bytes.append(buffer, n);
-  std::fclose(file);
-  return bytes;
+  return test::telemetry_bytes(spec, request);
 }
 
 TEST(Simulation, TelemetryIsBitForBitRepeatable) {
