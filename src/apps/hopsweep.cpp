@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -19,6 +20,7 @@
 #include "hopsim/study.hpp"
 #include "hopsim/study_measures.hpp"
 #include "hopsim/study_runner.hpp"
+#include "command_line.hpp"
 
 namespace hopsim {
 namespace {
@@ -152,15 +154,7 @@ int run_main(int argc, char** argv) {
       condition_definitions(default_stability_limits()) +
       "\nExit codes: 0 done, 1 the environment failed (an output cannot be written, a worker died), 2 bad\n"
       "input (nothing written), 130/143 interrupted (OUT.partial kept; rerun to resume).");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp&) {
-    std::cout << app.help();
-    return kExitOk;
-  } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "hopsweep: %s (see --help)\n", e.what());
-    return kExitInput;
-  }
+  if (auto exit_code = parse_command_line(app, argc, argv, "hopsweep")) return *exit_code;
 
   Study study = load_study(study_path);
   apply_overrides(study, duration, perturb, amplitude);
@@ -219,15 +213,7 @@ int merge_main(int argc, char** argv) {
   app.add_option("--perturb", perturb, "with --study: the --perturb the shards ran with");
   app.add_option("--perturb-amplitude", amplitude, "with --study: the --perturb-amplitude the shards ran with");
   app.add_flag("--quiet", quiet, "print no summary");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp&) {
-    std::cout << app.help();
-    return kExitOk;
-  } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "hopsweep merge: %s (see --help)\n", e.what());
-    return kExitInput;
-  }
+  if (auto exit_code = parse_command_line(app, argc, argv, "hopsweep merge")) return *exit_code;
   std::optional<Study> study;
   if (!study_path.empty()) {
     study = load_study(study_path);

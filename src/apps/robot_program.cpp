@@ -2,6 +2,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "command_line.hpp"
+
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -302,16 +304,7 @@ int run_robot_program(const RobotProgram& program, int argc, char** argv) {
   app.footer(
       "Exit codes: 0 the run completed (fallen or not), 1 the environment failed (e.g. an output "
       "cannot be written), 2 bad input, 130/143 interrupted by SIGINT/SIGTERM.");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    std::cout << app.help();
-    return kExitOk;
-  } catch (const CLI::ParseError& e) {
-    std::string message = e.what();
-    std::fprintf(stderr, "%s: %s (see --help)\n", program.name.c_str(), message.c_str());
-    return kExitInput;
-  }
+  if (auto exit_code = parse_command_line(app, argc, argv, program.name)) return *exit_code;
   try {
     return run(program, o);
   } catch (const InputError& e) {
