@@ -5,7 +5,6 @@
 #include <spawn.h>
 
 #include <chrono>
-#include <regex>
 #include <thread>
 
 #include "cli_fixture.hpp"
@@ -76,12 +75,10 @@ TEST_F(Frames, InterruptLeavesOnlyWholeFrames) {
   EXPECT_EQ(WEXITSTATUS(status), 143);
   const auto names = listing(frames);
   ASSERT_FALSE(names.empty());
-  const std::regex frame_name("frame_[0-9]{6}\\.png");
   for (size_t i = 0; i < names.size(); ++i) {
-    EXPECT_TRUE(std::regex_match(names[i], frame_name)) << names[i] << ": a temporary left behind";
     char expected[32];
     std::snprintf(expected, sizeof expected, "frame_%06zu.png", i + 1);
-    EXPECT_EQ(names[i], expected) << "frames are numbered without gaps";
+    EXPECT_EQ(names[i], expected) << "a temporary left behind, or a gap in the numbering";
     const std::string bytes = slurp(fs::path(frames) / names[i]);
     // A whole PNG ends with its IEND chunk.
     ASSERT_GE(bytes.size(), 12u);

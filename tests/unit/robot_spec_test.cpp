@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 #include "hopsim/errors.hpp"
@@ -21,11 +20,18 @@ std::string shipped_text(const std::string& file = "monopod2d.toml") {
   return text.str();
 }
 
+// Replaces the first line that starts with `starts_with` (std::regex trips a
+// GCC 12 -Wmaybe-uninitialized false positive in the sanitizer build).
 std::string replace_line(std::string text, const std::string& starts_with, const std::string& line) {
-  std::regex pattern("(^|\n)" + starts_with + "[^\n]*");
-  std::string out = std::regex_replace(text, pattern, "$1" + line, std::regex_constants::format_first_only);
-  EXPECT_NE(out, text) << "no line starts with " << starts_with;
-  return out;
+  size_t begin = 0;
+  if (text.rfind(starts_with, 0) != 0) {
+    const size_t newline = text.find("\n" + starts_with);
+    EXPECT_NE(newline, std::string::npos) << "no line starts with " << starts_with;
+    if (newline == std::string::npos) return text;
+    begin = newline + 1;
+  }
+  const size_t end = text.find('\n', begin);
+  return text.replace(begin, (end == std::string::npos ? text.size() : end) - begin, line);
 }
 
 std::string error_of(const std::string& text, const std::vector<Override>& overrides = {}) {
