@@ -13,6 +13,9 @@
 // renders. Only allocations made inside libOSMesa are exempt. (A program
 // defining its own __lsan_default_suppressions must include this line.)
 extern "C" const char* __lsan_default_suppressions() { return "leak:libOSMesa.so\n"; }
+// Without this LeakSanitizer reports the suppression it used on stderr at
+// exit, and a program's one-line error would gain seven.
+extern "C" const char* __lsan_default_options() { return "print_suppressions=0"; }
 #endif
 
 namespace hopsim {

@@ -168,13 +168,24 @@ void add_frame_stats(Summary& summary, const FrameStats& stats) {
   summary.set("encode_s", stats.encode_s);
 }
 
+std::ifstream open_replay_log(const std::string& path) {
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) throw InputError("--replay " + path + ": is a directory, not a telemetry log");
+  std::ifstream log(path, std::ios::binary);
+  if (!log) throw InputError("--replay " + path + ": cannot open telemetry log");
+  return log;
+}
+
+// Reads the whole log once before anything is drawn or created, so a
+// malformed row late in the file leaves nothing behind.
+void check_replay_log(const std::string& path, const RobotSpec& spec) {
+  std::ifstream log = open_replay_log(path);
+  parse_telemetry_log(log, path, spec.leg_count(), [](double, const BodyPoses&) {});
+}
+
 // Frames from a telemetry log, no physics: the same scenes the live run drew.
 int replay(const RobotProgram& program, const Options& o, const RobotSpec& spec, FrameRecorderOptions frames) {
-  std::error_code error;
-  if (std::filesystem::is_directory(o.replay_path, error))
-    throw InputError("--replay " + o.replay_path + ": is a directory, not a telemetry log");
-  std::ifstream log(o.replay_path, std::ios::binary);
-  if (!log) throw InputError("--replay " + o.replay_path + ": cannot open telemetry log");
+  std::ifstream log = open_replay_log(o.replay_path);
   FrameRecorder recorder(frames);
   FrameObserver observer(spec, recorder);
   const long rows = parse_telemetry_log(log, o.replay_path, spec.leg_count(), [&](double t, const BodyPoses& poses) {
@@ -215,6 +226,7 @@ int run(const RobotProgram& program, const Options& o) {
   const FrameRecorderOptions frames = frame_options(o, spec);
   if (!o.replay_path.empty() && !frames.records())
     throw InputError("--replay: give --frames DIR and/or --video FILE.mp4 to render the log into");
+  if (!o.replay_path.empty()) check_replay_log(o.replay_path, spec);
   if (frames.records()) FrameRecorder::validate(frames);  // may create the frames directory: inputs are valid
   if (!o.replay_path.empty()) return replay(program, o, spec, frames);
 

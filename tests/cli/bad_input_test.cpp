@@ -96,6 +96,7 @@ TEST_F(BadInput, MalformedTelemetryLogsAreRejectedByLineAndColumn) {
     EXPECT_EQ(bad.exit_code, 2) << log << ": " << bad.err;
     EXPECT_NE(bad.err.find(names), std::string::npos) << log << ": " << bad.err;
     EXPECT_EQ(std::count(bad.err.begin(), bad.err.end(), '\n'), 1) << bad.err;
+    EXPECT_FALSE(fs::exists(dir_ / "frames")) << log << ": nothing is created for a bad log";
     fs::remove_all(dir_ / "frames");
   }
 }
