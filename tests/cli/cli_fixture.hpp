@@ -3,17 +3,23 @@
 #pragma once
 
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "test_support.hpp"
+
+extern char** environ;
 
 namespace hopsim {
 
@@ -66,6 +72,24 @@ class ProgramCli : public testing::Test {
     EXPECT_TRUE(r.out.empty()) << r.out;
     fs::remove(dir_ / "out.csv");  // so one failure does not cascade into the next case
     fs::remove(dir_ / "out.json");
+  }
+
+  // Starts `program args...`, lets it run for `run_for`, sends `signal_number`,
+  // and returns its exit code (-1 if it did not exit normally).
+  static int interrupt_after(const std::string& program, std::vector<std::string> args,
+                             std::chrono::milliseconds run_for, int signal_number) {
+    const std::string exe = test::program(program);
+    args.insert(args.begin(), exe);
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    pid_t pid = 0;
+    if (posix_spawn(&pid, exe.c_str(), nullptr, nullptr, argv.data(), environ) != 0) return -1;
+    std::this_thread::sleep_for(run_for);
+    ::kill(pid, signal_number);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   }
 
   std::vector<std::string> files() const {

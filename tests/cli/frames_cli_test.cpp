@@ -1,15 +1,8 @@
 // Frames as the robot programs write them: counts, repeatability, replay from
 // a log, every gait, and interrupts that leave no half-written PNG.
 #include <gtest/gtest.h>
-#include <signal.h>
-#include <spawn.h>
-
-#include <chrono>
-#include <thread>
 
 #include "cli_fixture.hpp"
-
-extern char** environ;
 
 namespace hopsim {
 namespace {
@@ -59,20 +52,10 @@ TEST_F(Frames, EveryRobotAndGaitRenders) {
 }
 
 TEST_F(Frames, InterruptLeavesOnlyWholeFrames) {
-  const std::string exe = test::program("monopod");
   const std::string frames = (dir_ / "frames").string();
-  std::vector<std::string> args = {exe, "--duration", "1000", "--frames", frames, "--size", "320x240", "--quiet"};
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  ASSERT_EQ(posix_spawn(&pid, exe.c_str(), nullptr, nullptr, argv.data(), environ), 0);
-  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
-  ::kill(pid, SIGTERM);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 143);
+  EXPECT_EQ(interrupt_after("monopod", {"--duration", "1000", "--frames", frames, "--size", "320x240", "--quiet"},
+                            std::chrono::milliseconds(1500), SIGTERM),
+            143);
   const auto names = listing(frames);
   ASSERT_FALSE(names.empty());
   for (size_t i = 0; i < names.size(); ++i) {

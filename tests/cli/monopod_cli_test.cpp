@@ -1,20 +1,8 @@
 // The monopod executable as a user meets it: defaults, help, outputs, exit
 // codes, and nothing written when the input is bad.
 #include <gtest/gtest.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <chrono>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
-#include <thread>
 
 #include "cli_fixture.hpp"
-
-extern char** environ;
 
 namespace hopsim {
 namespace {
@@ -122,19 +110,9 @@ TEST_F(MonopodCli, SummaryJsonHasEveryKey) {
 
 TEST_F(MonopodCli, InterruptKeepsWholeRowsAndExits130) {
   const std::string csv = (dir_ / "long.csv").string();
-  const std::string exe = test::program("monopod");
-  std::vector<std::string> args = {exe, "--duration", "100000", "--csv", csv, "--quiet"};
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  ASSERT_EQ(posix_spawn(&pid, exe.c_str(), nullptr, nullptr, argv.data(), environ), 0);
-  std::this_thread::sleep_for(std::chrono::milliseconds(600));
-  ::kill(pid, SIGINT);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_EQ(interrupt_after("monopod", {"--duration", "100000", "--csv", csv, "--quiet"},
+                            std::chrono::milliseconds(600), SIGINT),
+            130);
   const std::string text = slurp(csv);
   ASSERT_FALSE(text.empty());
   EXPECT_EQ(text.back(), '\n');
