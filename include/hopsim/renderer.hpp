@@ -15,11 +15,12 @@
 
 namespace hopsim {
 
-// Where the camera is, as a robot file states it.
+// Where the camera is, as a robot file states it (render.camera_offset and
+// render.camera_hpr): the renderer holds no robot's framing of its own.
 struct CameraRig {
-  bool follow = true;           // true: xyz is an offset from Scene::focus; false: absolute
-  Vec3 xyz{0.6, -3.26, 0.8};    // m, offset from the focus (follow) or world position (fixed)
-  Vec3 hpr{101.0, -6.5, 0.0};   // deg, drawstuff heading/pitch/roll (absolute in both modes)
+  bool follow = true;  // true: xyz is an offset from Scene::focus; false: absolute
+  Vec3 xyz{};          // m, offset from the focus (follow) or world position (fixed)
+  Vec3 hpr{};          // deg, drawstuff heading/pitch/roll (absolute in both modes)
 };
 
 // The camera for one frame: a following rig sits at focus + offset.

@@ -22,6 +22,10 @@
 
 namespace {
 
+// A test viewpoint: the reference code's monopod framing, written here
+// because these tests draw synthetic scenes without robot files.
+hopsim::CameraRig test_rig() { return {true, {0.6, -3.26, 0.8}, {101.0, -6.5, 0.0}}; }
+
 constexpr int kWidth = 640;   // px
 constexpr int kHeight = 480;  // px
 
@@ -70,7 +74,7 @@ std::string fresh_directory(const char* name) {
 
 void BM_Render(benchmark::State& state) {
   hopsim::Renderer renderer(bench_render_options());
-  const hopsim::CameraRig rig;
+  const hopsim::CameraRig rig = test_rig();
   std::vector<std::uint8_t> rgb;
   int frame = 0;
   renderer.render(hopping_scene(0), hopsim::camera_for(rig, hopping_scene(0)), rgb);  // warm-up
@@ -101,7 +105,7 @@ BENCHMARK(BM_EncodePng)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_RenderAndWritePng(benchmark::State& state) {
   hopsim::Renderer renderer(bench_render_options());
-  const hopsim::CameraRig rig;
+  const hopsim::CameraRig rig = test_rig();
   const std::string directory = fresh_directory("frames");
   renderer.render(hopping_scene(0), hopsim::camera_for(rig, hopping_scene(0)));  // warm-up
   hopsim::FrameWriterOptions writer_options;

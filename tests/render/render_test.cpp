@@ -29,6 +29,10 @@
 namespace hopsim {
 namespace {
 
+// A test viewpoint: the reference code's monopod framing, written here
+// because these tests draw synthetic scenes without robot files.
+hopsim::CameraRig test_rig() { return {true, {0.6, -3.26, 0.8}, {101.0, -6.5, 0.0}}; }
+
 namespace fs = std::filesystem;
 
 constexpr int kWidth = 320;   // px; small keeps the sanitizer build quick
@@ -128,7 +132,7 @@ Pixel row_mean(const RgbImage& image, int y) {
 // Renders, writes a PNG, decodes it: every image check goes through a file.
 RgbImage render_through_png(Renderer& renderer, const Scene& scene, const std::string& path) {
   write_png(path, renderer.width(), renderer.height(),
-            renderer.render(scene, camera_for(CameraRig{}, scene)));
+            renderer.render(scene, camera_for(test_rig(), scene)));
   return read_png(path);
 }
 
@@ -155,7 +159,7 @@ class RenderedFrames : public ::testing::Test {
     delete directory_;
   }
   static PixelPoint project(const Vec3& world) {
-    const auto point = project_to_pixel(camera_for(CameraRig{}, robot_scene()), kWidth, kHeight, world);
+    const auto point = project_to_pixel(camera_for(test_rig(), robot_scene()), kWidth, kHeight, world);
     EXPECT_TRUE(point.has_value());
     return point.value_or(PixelPoint{});
   }
@@ -267,7 +271,7 @@ TEST(Renderer, CachedSkyMatchesASkyDrawnInTheFrame) {
   Scene with_glass = opaque;  // a translucent shape makes the renderer draw the sky itself
   with_glass.shapes.push_back(
       {ShapeKind::Sphere, {0.1, 0, 0}, {{0, -10, 1}, {1, 0, 0, 0}}, {1, 1, 1, 0.5f}});  // behind the camera
-  const Camera camera = camera_for(CameraRig{}, opaque);
+  const Camera camera = camera_for(test_rig(), opaque);
   EXPECT_EQ(renderer.render(opaque, camera), renderer.render(with_glass, camera));
 
   // Turning the camera redraws the cached sky: same pixels as a fresh renderer.
@@ -283,7 +287,7 @@ TEST(Renderer, GroundTextureIsFixedToTheWorld) {
   Renderer renderer(small_options(true, false));
   const Scene scene = empty_scene();
   auto render_from_x = [&](double x) {
-    Camera camera = camera_for(CameraRig{}, scene);
+    Camera camera = camera_for(test_rig(), scene);
     camera.xyz[0] += x;
     return renderer.render(scene, camera);
   };
@@ -322,7 +326,7 @@ TEST(Renderer, FollowsDrawstuffsViewpointConvention) {
 TEST(Renderer, FollowingCameraSitsAtFocusPlusOffset) {
   Scene scene;
   scene.focus = {5, 1, 0.9};
-  const CameraRig following;  // the monopod's: offset (0.6, -3.26, 0.8), hpr (101, -6.5, 0)
+  const CameraRig following = test_rig();  // offset (0.6, -3.26, 0.8), hpr (101, -6.5, 0)
   const Camera camera = camera_for(following, scene);
   EXPECT_DOUBLE_EQ(camera.xyz[0], 5.6);
   EXPECT_DOUBLE_EQ(camera.xyz[1], 1 - 3.26);
