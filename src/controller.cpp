@@ -17,12 +17,15 @@ std::array<double, 2> MotionCommand::desired_velocity(const Vec3& body_position,
 
 std::unique_ptr<Controller> make_controller(const RobotSpec& spec, const MotionCommand& command,
                                             const std::string& gait) {
-  static_cast<void>(gait);
   switch (spec.kind) {
     case RobotKind::Monopod: return std::make_unique<MonopodController>(spec, command);
     case RobotKind::Biped: return std::make_unique<BipedController>(spec, command);
     case RobotKind::Quadruped:
-      return std::make_unique<QuadrupedController>(spec, command, gait_named(gait.empty() ? "trot" : gait));
+      // The spec holds one gait's values ([gait.<name>.*]): run that gait.
+      if (!gait.empty() && gait != spec.gait)
+        throw InputError(spec.source + ": loaded for gait \"" + spec.gait + "\", asked to run \"" + gait +
+                         "\" (load the robot file for the gait it runs)");
+      return std::make_unique<QuadrupedController>(spec, command, gait_named(spec.gait));
     default: break;
   }
   throw InputError(spec.source + ": robot.kind: no controller for a " + to_string(spec.kind) + " yet");

@@ -7,11 +7,13 @@ namespace hopsim {
 const std::vector<Gait>& gaits() {
   // Thesis 5.2 pairs, SPEC legs 1..4 at hips (-,-), (+,-), (-,+), (+,+).
   // Bound centres its feet (without, 2D bound falls 6/10 within 9 s, running
-  // nowhere); pace does not (centring doubles its roll swing in place).
+  // nowhere). Pace centres them too (without, 20/20 fall) and cancels its
+  // side pair's thrust moment (without, 3/20 fall); bound needs no such
+  // feed-forward (its pitch swing is the gait).
   static const std::vector<Gait> table = {
-      {"trot", {{{0, 3}, {1, 2}}}, Gait::RockingAxis::Diagonal, false},
-      {"pace", {{{0, 1}, {2, 3}}}, Gait::RockingAxis::Roll, false},
-      {"bound", {{{0, 2}, {1, 3}}}, Gait::RockingAxis::Pitch, true},
+      {"trot", {{{0, 3}, {1, 2}}}, Gait::RockingAxis::Diagonal, false, false},
+      {"pace", {{{0, 1}, {2, 3}}}, Gait::RockingAxis::Roll, true, true},
+      {"bound", {{{0, 2}, {1, 3}}}, Gait::RockingAxis::Pitch, true, false},
   };
   return table;
 }

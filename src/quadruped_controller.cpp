@@ -101,11 +101,25 @@ void QuadrupedController::stand(const Estimate& e, const Frame& f, const Virtual
   // Eq. 5.15/5.16, the full torque on each standing leg (SPEC 5 change (c));
   // about x with roll and -v_y (SPEC 2's sign convention) and its own speed
   // gain k_x5 (k5 v is positive feedback; about x it only adds lateral drift).
+  // About y it saturates at pitch_torque_limit: the rate term's answer to a
+  // landing impact is a ground force that yaws a pair standing off-centre.
   AxisPair attitude{};
-  attitude[kAxisY] = stance_attitude_torque(e.angles.pitch, e.angle_rates[1], f.velocity[0], gains.k3, gains.k4, gains.k5);
+  attitude[kAxisY] = std::clamp(
+      stance_attitude_torque(e.angles.pitch, e.angle_rates[1], f.velocity[0], gains.k3, gains.k4, gains.k5),
+      -gains.pitch_torque_limit, gains.pitch_torque_limit);
   if (axis_count_ == 2)
     attitude[kAxisX] = stance_attitude_torque(e.angles.roll, e.angle_rates[0], -f.velocity[1], gains.k3, gains.k4, gains.kx5);
   std::array<AxisPair, 2> torque = {attitude, attitude};
+  std::array<double, 2> slider_force{};
+  for (int i = 0; i < 2; ++i) {
+    const LegEstimate& in = e.legs[pair.legs[i]];
+    slider_force[i] = active_stance_slider_force(in.slider_position, in.slider_velocity, gains.ks,
+                                                 spec_.slider.upper_stop, gains.extension_force);
+    if (gait_.cancel_thrust_moment) {
+      const AxisPair feed_forward = thrust_moment_hip_torque(pair.centre, slider_force[i]);
+      for (int axis = 0; axis < axis_count_; ++axis) torque[i][axis] += feed_forward[axis];
+    }
+  }
   if (axis_count_ == 2) {
     // Yaw (SPEC 5 change (e)): a pure couple of the two feet, spread by the
     // hips' offsets from the pair's centre, gives the servo's moment minus the
@@ -125,11 +139,20 @@ void QuadrupedController::stand(const Estimate& e, const Frame& f, const Virtual
     LegCommand& c = out.legs[leg];
     c.hip_angle_desired = in.hip_angle;
     c.hip_torque = torque[i];
+    if (!in.raw_contact && in.phase != Phase::Ground) {
+      // This foot is not (yet, or no longer) down while its partner is: the
+      // stance torques would swing it freely (in the pace, by 10 degrees in
+      // one step before it lands), so it keeps its partner's hip angles.
+      const AxisPair& partner = e.legs[pair.legs[1 - i]].hip_angle;
+      for (int axis = 0; axis < axis_count_; ++axis) {
+        c.hip_angle_desired[axis] = partner[axis];
+        c.hip_torque[axis] = leg_servo_torque(in.hip_angle[axis], partner[axis], in.hip_rate[axis], gains.k1, gains.k2);
+      }
+    }
     // Medium limit: the standing legs never get short enough for the
     // retracted resting feet to reach the ground.
     c.slider_lower_stop = spec_.slider.middle_stop;
-    c.slider_force = active_stance_slider_force(in.slider_position, in.slider_velocity, gains.ks,
-                                                spec_.slider.upper_stop, gains.extension_force);
+    c.slider_force = slider_force[i];
   }
 }
 

@@ -13,6 +13,7 @@
 #include <variant>
 
 #include "hopsim/errors.hpp"
+#include "hopsim/gait.hpp"
 
 namespace hopsim {
 namespace {
@@ -33,7 +34,7 @@ unsigned kind_bit(RobotKind kind) {
 struct Range {
   double min = -kInf, max = kInf;
   bool min_open = false, max_open = false;
-  bool allow_infinite = false;  // only contact.friction (infinite Coulomb friction)
+  bool allow_infinite = false;  // +inf: contact.friction (infinite Coulomb friction), unlimited torques
 
   bool contains(double v) const {
     if (std::isnan(v)) return false;
@@ -120,6 +121,7 @@ const std::vector<KeyRule>& schema() {
       {"controller.kx5", kQuadruped, HOPSIM_FIELD(double, controller.kx5), non_negative()},
       {"controller.yaw_kp", kQuadruped, HOPSIM_FIELD(double, controller.yaw_kp), non_negative()},
       {"controller.yaw_kd", kQuadruped, HOPSIM_FIELD(double, controller.yaw_kd), non_negative()},
+      {"controller.pitch_torque_limit", kQuadruped, HOPSIM_FIELD(double, controller.pitch_torque_limit), {0, kInf, true, false, true}},
       {"estimator.velocity_cutoff_hz", kAll, HOPSIM_FIELD(double, estimator.velocity_cutoff_hz), positive()},
       {"estimator.contact_cutoff_hz", kAll, HOPSIM_FIELD(double, estimator.contact_cutoff_hz), positive()},
       {"estimator.contact_threshold", kAll, HOPSIM_FIELD(double, estimator.contact_threshold), {0, 1, true, true}},
@@ -311,16 +313,11 @@ toml::node* node_at(toml::table& table, const std::string& key) {
   return table.at_path(key).node();
 }
 
-void apply_override(toml::table& table, const Override& override_entry, const std::string& file) {
-  std::string context = "--set " + override_entry.key + "=" + override_entry.value;
-  toml::table parsed;
-  try {
-    parsed = toml::parse("value = " + override_entry.value);
-  } catch (const toml::parse_error&) {
-    throw InputError(context + ": value is not valid (numbers like 2600 or 1e-5, arrays like [0.6, -3.26, 0.8], strings in \"quotes\")");
-  }
+// Puts value at a dotted key, creating sections; fails when a part of the
+// path is a value rather than a section.
+void insert_at_path(toml::table& table, const std::string& key, const toml::node& value, const std::string& context,
+                    const std::string& file) {
   toml::table* section = &table;
-  std::string key = override_entry.key;
   size_t start = 0;
   for (size_t dot = key.find('.'); dot != std::string::npos; dot = key.find('.', start)) {
     std::string part = key.substr(start, dot - start);
@@ -330,7 +327,18 @@ void apply_override(toml::table& table, const Override& override_entry, const st
     section = next->as_table();
     start = dot + 1;
   }
-  section->insert_or_assign(key.substr(start), *parsed.get("value"));
+  section->insert_or_assign(key.substr(start), value);
+}
+
+void apply_override(toml::table& table, const Override& override_entry, const std::string& file) {
+  std::string context = "--set " + override_entry.key + "=" + override_entry.value;
+  toml::table parsed;
+  try {
+    parsed = toml::parse("value = " + override_entry.value);
+  } catch (const toml::parse_error&) {
+    throw InputError(context + ": value is not valid (numbers like 2600 or 1e-5, arrays like [0.6, -3.26, 0.8], strings in \"quotes\")");
+  }
+  insert_at_path(table, override_entry.key, *parsed.get("value"), context, file);
 }
 
 RobotKind kind_from(const std::string& name) {
@@ -364,6 +372,47 @@ void check_relations(const RobotSpec& spec, const Origin& origin) {
     origin.fail("robot.dim", "the biped is planar: must be 2, got " + std::to_string(spec.dim));
 }
 
+// A quadruped's file may hold [gait.<name>.<section>] tables: values of
+// <section> that one gait runs with. Every gait's table is checked; the chosen
+// gait's values replace the file's (a --set of the same key still wins). The
+// gait tables then leave the table, so they are not robot keys.
+void apply_gait_section(toml::table& table, RobotKind kind, const std::string& gait, const Origin& origin) {
+  toml::node* gaits_node = table.get("gait");
+  if (!gaits_node) return;
+  const toml::table* gaits = gaits_node->as_table();
+  if (kind != RobotKind::Quadruped || !gaits)
+    throw InputError(origin.file + ": gait: only a quadruped's file has gait sections ([gait.<name>.<section>])");
+  std::vector<std::pair<std::string, const toml::node*>> chosen;
+  for (const auto& [name_key, section] : *gaits) {
+    const std::string name(name_key.str());
+    const std::string prefix = "gait." + name;
+    try {
+      gait_named(name);
+    } catch (const InputError& e) {
+      throw InputError(origin.file + ": " + prefix + ": " + e.what());
+    }
+    if (!section.is_table())
+      throw InputError(origin.file + ": " + prefix + ": must be a section of [" + prefix + ".<section>] tables");
+    std::vector<std::string> leaves;
+    collect_leaves(*section.as_table(), "", leaves);
+    const Origin gait_origin{origin.file + ": " + prefix, {}, {}};
+    for (const auto& key : leaves) {
+      const KeyRule* rule = find_rule(key);
+      if (!rule || !(rule->kinds & kind_bit(kind)) || key.rfind("robot.", 0) == 0)
+        throw InputError(origin.file + ": " + prefix + "." + key + ": unknown key for a gait section (" +
+                         section_keys(key, kind_bit(kind)) + "; robot.* cannot vary by gait)");
+      const toml::node* value = section.as_table()->at_path(key).node();
+      RobotSpec scratch;
+      assign(scratch, *rule, *value, gait_origin);  // its range, with the gait named
+      if (name == gait && !origin.overridden.count(key)) chosen.emplace_back(key, value);
+    }
+  }
+  toml::table kept;
+  for (const auto& [key, value] : chosen) insert_at_path(kept, key, *value, "gait." + gait + "." + key, origin.file);
+  table.erase("gait");
+  for (const auto& [key, value] : chosen) insert_at_path(table, key, *kept.at_path(key).node(), "gait." + gait, origin.file);
+}
+
 }  // namespace
 
 const char* to_string(RobotKind kind) {
@@ -390,7 +439,7 @@ Override parse_override(const std::string& key_equals_value) {
 }
 
 RobotSpec parse_robot_spec(const std::string& toml_text, const std::string& source_name,
-                           const std::vector<Override>& overrides) {
+                           const std::vector<Override>& overrides, const std::string& gait) {
   Origin origin{source_name, {}, overrides};
   toml::table table = parse_toml(toml_text, source_name);
 
@@ -415,6 +464,18 @@ RobotSpec parse_robot_spec(const std::string& toml_text, const std::string& sour
   spec.kind = kind_from(std::string(kind_node->as_string()->get()));
   unsigned kinds = kind_bit(spec.kind);
 
+  if (spec.kind == RobotKind::Quadruped) {
+    spec.gait = gait.empty() ? gait_names().front() : gait;
+    try {
+      gait_named(spec.gait);
+    } catch (const InputError& e) {
+      throw InputError(source_name + ": " + e.what());
+    }
+  } else if (!gait.empty()) {
+    throw InputError(source_name + ": gait \"" + gait + "\": only a quadruped has gaits");
+  }
+  apply_gait_section(table, spec.kind, spec.gait, origin);
+
   std::vector<std::string> leaves;
   collect_leaves(table, "", leaves);
   for (const auto& key : leaves) {
@@ -436,7 +497,7 @@ RobotSpec parse_robot_spec(const std::string& toml_text, const std::string& sour
   return spec;
 }
 
-RobotSpec load_robot_spec(const std::string& path, const std::vector<Override>& overrides) {
+RobotSpec load_robot_spec(const std::string& path, const std::vector<Override>& overrides, const std::string& gait) {
   std::error_code error;
   if (std::filesystem::is_directory(path, error)) throw InputError(path + ": is a directory, not a robot file");
   std::ifstream in(path, std::ios::binary);
@@ -444,7 +505,7 @@ RobotSpec load_robot_spec(const std::string& path, const std::vector<Override>& 
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw InputError(path + ": cannot read robot file");
-  return parse_robot_spec(text.str(), path, overrides);
+  return parse_robot_spec(text.str(), path, overrides, gait);
 }
 
 }  // namespace hopsim

@@ -15,6 +15,7 @@
 
 #include "hopsim/data_paths.hpp"
 #include "hopsim/errors.hpp"
+#include "hopsim/gait.hpp"
 #include "hopsim/study_measures.hpp"
 
 namespace hopsim {
@@ -152,8 +153,10 @@ std::string read_text(const std::string& path, const char* what) {
 }
 
 // The value of a dotted key in a robot file, as TOML text.
-std::string robot_file_value(const toml::table& robot, const std::string& key) {
-  const toml::node* node = robot.at_path(key).node();
+// The value a run uses when no case sets it: the gait's section wins.
+std::string robot_file_value(const toml::table& robot, const std::string& key, const std::string& gait) {
+  const toml::node* node = gait.empty() ? nullptr : robot.at_path("gait." + gait + "." + key).node();
+  if (!node) node = robot.at_path(key).node();
   StudyErrors none{"robot file"};
   return node ? toml_text(*node, key, none) : "";
 }
@@ -209,9 +212,12 @@ Study parse_study(const std::string& toml_text_in, const std::string& source_nam
     errors.fail("study.dim", study.program == "biped" ? "the biped is planar: must be 2" : "expected 2 or 3");
   study.gait = string_at(*settings, "gait", "study.gait", errors);
   if (study.program == "quadruped") {
-    if (study.gait.empty()) study.gait = "trot";
-    if (study.gait != "trot" && study.gait != "pace" && study.gait != "bound")
-      errors.fail("study.gait", "expected one of \"trot\", \"pace\", \"bound\", got \"" + study.gait + "\"");
+    if (study.gait.empty()) study.gait = gait_names().front();
+    try {
+      gait_named(study.gait);
+    } catch (const InputError& e) {
+      errors.fail("study.gait", e.what());
+    }
   } else if (!study.gait.empty()) {
     errors.fail("study.gait", "only the quadruped has gaits; remove it for the " + study.program);
   }
@@ -318,7 +324,7 @@ Study parse_study(const std::string& toml_text_in, const std::string& source_nam
   std::vector<std::string> schema_keys;
   RobotSpec base_spec;
   try {
-    base_spec = parse_robot_spec(study.robot_text, study.robot_path, base);
+    base_spec = parse_robot_spec(study.robot_text, study.robot_path, base, study.gait);
   } catch (const InputError& e) {
     std::string message = e.what();
     if (message.rfind("--set ", 0) == 0) message = message.substr(6);
@@ -368,7 +374,7 @@ Study parse_study(const std::string& toml_text_in, const std::string& source_nam
   const toml::table robot_table = toml::parse(study.robot_text, study.robot_path);
   for (auto& c : study.cases) {
     try {
-      study.specs.push_back(parse_robot_spec(study.robot_text, study.robot_path, c.overrides));
+      study.specs.push_back(parse_robot_spec(study.robot_text, study.robot_path, c.overrides, study.gait));
     } catch (const InputError& e) {
       std::string message = e.what();
       if (message.rfind("--set ", 0) == 0) message = message.substr(6);
@@ -376,7 +382,7 @@ Study parse_study(const std::string& toml_text_in, const std::string& source_nam
     }
     for (const auto& key : study.parameter_keys) {
       auto own = std::find_if(c.overrides.begin(), c.overrides.end(), [&](const Override& o) { return o.key == key; });
-      c.parameter_values.push_back(own != c.overrides.end() ? own->value : robot_file_value(robot_table, key));
+      c.parameter_values.push_back(own != c.overrides.end() ? own->value : robot_file_value(robot_table, key, study.gait));
     }
   }
   return study;

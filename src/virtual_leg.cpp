@@ -52,6 +52,13 @@ double yaw_moment_of_hip_torques(const std::array<Vec2, 2>& points,
   return moment;
 }
 
+AxisPair thrust_moment_hip_torque(const Vec2& pair_centre, double leg_force) {
+  AxisPair torque{};
+  torque[kAxisY] = -pair_centre[0] * leg_force;
+  torque[kAxisX] = pair_centre[1] * leg_force;
+  return torque;
+}
+
 double yaw_servo_moment(double yaw, double yaw_rate, double kp, double kd) { return -(kp * yaw + kd * yaw_rate); }
 
 }  // namespace hopsim

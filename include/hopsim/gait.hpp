@@ -22,6 +22,9 @@ struct Gait {
   // relative to the body centre instead of its own hip midpoint (a trot pair's
   // midpoint is the centre, so there it changes nothing).
   bool centre_feet = false;
+  // Thrust-moment feed-forward: a standing leg of an off-centre pair adds the
+  // hip torque that points its push through the centre of mass.
+  bool cancel_thrust_moment = false;
 };
 
 // The gaits, default (trot) first.

@@ -55,6 +55,7 @@ struct ControllerSpec {
   double kx5 = 0;            // N s, quadruped 3D: stance speed term about x (eq. 5.15's k_x5)
   double yaw_kp = 0;         // N m/rad, quadruped: stance yaw servo stiffness
   double yaw_kd = 0;         // N m s/rad, quadruped: stance yaw servo damping
+  double pitch_torque_limit = 0;  // N m, quadruped: stance attitude torque about y saturates here (inf: none)
 };
 
 struct EstimatorSpec {
@@ -91,6 +92,7 @@ struct RobotSpec {
   std::string name;    // robot.name
   RobotKind kind = RobotKind::Monopod;
   int dim = 2;                   // 2: hinge hips about y; 3: universal hips
+  std::string gait;              // quadruped: the gait whose [gait.<name>.*] values apply; else empty
   std::vector<Vec2> hips;        // m, (x, y) of each hip relative to the body centre
   BodySpec body;
   LegSpec leg;
@@ -114,11 +116,14 @@ struct Override {
 };
 Override parse_override(const std::string& key_equals_value);  // throws InputError
 
-// Loads, applies overrides, validates. Throws InputError with one line naming
-// the file (or the --set), the key and what is allowed.
-RobotSpec load_robot_spec(const std::string& path, const std::vector<Override>& overrides = {});
+// Loads, applies the gait's [gait.<name>.*] values and the overrides,
+// validates. A quadruped's gait defaults to the first of gait_names() (trot);
+// other kinds take none. Throws InputError with one line naming the file (or the --set),
+// the key and what is allowed.
+RobotSpec load_robot_spec(const std::string& path, const std::vector<Override>& overrides = {},
+                          const std::string& gait = {});
 RobotSpec parse_robot_spec(const std::string& toml_text, const std::string& source_name,
-                           const std::vector<Override>& overrides = {});
+                           const std::vector<Override>& overrides = {}, const std::string& gait = {});
 
 // Every dotted key a robot file of this kind holds, in schema order.
 std::vector<std::string> robot_keys(RobotKind kind);

@@ -43,6 +43,13 @@ std::array<AxisPair, 2> yaw_couple_hip_torques(double yaw_moment, const Vec2& of
 double yaw_moment_of_hip_torques(const std::array<Vec2, 2>& points,
                                  const std::array<AxisPair, 2>& hip_torques, double radius);
 
+// The hip torques that cancel the moment a standing leg's thrust makes about
+// the body centre when its pair stands off-centre: the leg pushes the body
+// at about the pair's centre c, so tau_y = -c_x F and tau_x = c_y F (body
+// frame) turn that push into a ground force through the centre of mass.
+// Zero for a pair centred on the body (trot).
+AxisPair thrust_moment_hip_torque(const Vec2& pair_centre, double leg_force);
+
 // Stance yaw servo (SPEC 5 change (e)): Mz = -(kp*yaw + kd*yaw_rate).
 double yaw_servo_moment(double yaw, double yaw_rate, double kp, double kd);
 

@@ -209,7 +209,7 @@ int run(const RobotProgram& program, const Options& o) {
       o.robot_file.empty() ? robot_file_path(program.robot_file(o.dim, o.gait)) : o.robot_file;
   std::vector<Override> overrides;
   for (const auto& s : o.sets) overrides.push_back(parse_override(s));
-  const RobotSpec spec = load_robot_spec(robot_path, overrides);
+  const RobotSpec spec = load_robot_spec(robot_path, overrides, o.gait);
   if (spec.dim != o.dim && o.robot_file.empty())
     throw InputError(robot_path + ": robot.dim is " + std::to_string(spec.dim) + " but --dim is " + std::to_string(o.dim));
   if (o.list_columns) {

@@ -3,11 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <set>
 
 #include "hopsim/controller.hpp"
 #include "hopsim/errors.hpp"
 #include "hopsim/gait.hpp"
+#include "hopsim/raibert_laws.hpp"
 #include "hopsim/virtual_leg.hpp"
 #include "test_support.hpp"
 
@@ -49,11 +51,29 @@ TEST(Gaits, UnknownNameIsAnInputErrorNamingTheKnownOnes) {
 }
 
 TEST(Gaits, PaceIsRefusedInTwoDimensionsWhereItIsATrot) {
-  const RobotSpec planar = test::shipped_robot("quadruped2d.toml");
-  EXPECT_THROW(make_controller(planar, MotionCommand{}, "pace"), InputError);
-  EXPECT_NO_THROW(make_controller(planar, MotionCommand{}, "trot"));
-  EXPECT_NO_THROW(make_controller(planar, MotionCommand{}, "bound"));
-  EXPECT_NO_THROW(make_controller(test::shipped_robot("quadruped3d.toml"), MotionCommand{}, "pace"));
+  try {
+    make_controller(test::shipped_robot("quadruped2d.toml", {}, "pace"), MotionCommand{}, "pace");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("same as --gait trot"), std::string::npos) << e.what();
+  }
+  for (const std::string gait : {"trot", "bound"})
+    EXPECT_NO_THROW(make_controller(test::shipped_robot("quadruped2d.toml", {}, gait), MotionCommand{}, gait));
+  EXPECT_NO_THROW(make_controller(test::shipped_robot("quadruped3d.toml", {}, "pace"), MotionCommand{}, "pace"));
+}
+
+TEST(Gaits, AControllerRunsOnlyTheGaitItsSpecWasLoadedFor) {
+  // The spec holds one gait's [gait.<name>.*] values: running another gait
+  // with it would silently use the wrong gains.
+  const RobotSpec trot = test::shipped_robot("quadruped3d.toml");
+  EXPECT_EQ(trot.gait, "trot");
+  EXPECT_NO_THROW(make_controller(trot, MotionCommand{}, ""));
+  try {
+    make_controller(trot, MotionCommand{}, "pace");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("loaded for gait \"trot\""), std::string::npos) << e.what();
+  }
 }
 
 TEST(VirtualLeg, HipIsTheMidpointOfItsPair) {
@@ -123,6 +143,65 @@ TEST(VirtualLeg, SharedRollTorqueOfAnOffCentrePairYaws) {
   EXPECT_NEAR(yaw_moment_of_hip_torques({Vec2{-0.15, -0.15}, Vec2{-0.15, 0.15}}, {tau, tau}, 0.475), 6.0, 1e-12);
   // A trot pair (diagonal) with the same shared torque makes none.
   EXPECT_NEAR(yaw_moment_of_hip_torques({Vec2{-0.15, -0.15}, Vec2{0.15, 0.15}}, {tau, tau}, 0.475), 0.0, 1e-12);
+}
+
+TEST(VirtualLeg, ThrustMomentFeedForwardTurnsAnOffCentrePushIntoNone) {
+  // A pace pair at y = -0.15 pushing 600 N per leg: the body takes F z at the
+  // pair's centre, moment (c_y F, -c_x F) = (-90, 0) N m, and -tau from the hip.
+  const AxisPair left = thrust_moment_hip_torque({0.0, -0.15}, 600);
+  EXPECT_DOUBLE_EQ(left[kAxisX], -90);
+  EXPECT_DOUBLE_EQ(left[kAxisY], 0);
+  // A bound's rear pair (x = -0.15): the moment is about y.
+  const AxisPair rear = thrust_moment_hip_torque({-0.15, 0.0}, 600);
+  EXPECT_DOUBLE_EQ(rear[kAxisY], 90);
+  EXPECT_DOUBLE_EQ(rear[kAxisX], 0);
+  // A trot pair is centred: nothing to cancel.
+  const AxisPair centred = thrust_moment_hip_torque({0.0, 0.0}, 600);
+  EXPECT_EQ(centred[kAxisY], 0);
+  EXPECT_EQ(centred[kAxisX], 0);
+}
+
+// A pace pair in stance whose second foot has not landed yet.
+struct HalfLandedPair {
+  RobotSpec spec = test::shipped_robot("quadruped3d.toml", {}, "pace");
+  std::unique_ptr<Controller> controller = make_controller(spec, MotionCommand{}, "pace");
+  Estimate estimate;
+
+  HalfLandedPair() {
+    estimate.leg_count = 4;
+    estimate.angles.roll = 0.05;  // the attitude law has something to say
+    estimate.angle_rates = {1.0, 0.5, 0.0};
+    for (auto& leg : estimate.legs) leg.slider_position = spec.slider.upper_stop;
+    // Pace pair 1 is legs 0 and 1 (SPEC legs 1 and 2): leg 0 is down.
+    estimate.legs[0].raw_contact = true;
+    estimate.legs[0].phase = Phase::Ground;
+    estimate.legs[0].hip_angle = {0.10, 0.20};
+    estimate.legs[1].hip_angle = {0.02, 0.30};
+    estimate.legs[1].hip_rate = {0.5, -0.5};
+  }
+};
+
+TEST(QuadrupedController, AFootNotYetDownKeepsItsPartnersAngleInsteadOfTheStanceTorque) {
+  HalfLandedPair pair;
+  const Command stance = pair.controller->update(pair.estimate);
+  ASSERT_EQ(stance.leg_state, 2);  // the pair stands: either foot is enough
+  const ControllerSpec& gains = pair.spec.controller;
+  const LegEstimate& partner = pair.estimate.legs[0];
+  const LegEstimate& landing = pair.estimate.legs[1];
+  for (int axis : {kAxisY, kAxisX}) {
+    EXPECT_DOUBLE_EQ(stance.legs[1].hip_angle_desired[axis], partner.hip_angle[axis]);
+    EXPECT_DOUBLE_EQ(stance.legs[1].hip_torque[axis],
+                     leg_servo_torque(landing.hip_angle[axis], partner.hip_angle[axis], landing.hip_rate[axis],
+                                      gains.k1, gains.k2));
+  }
+  // Once it is down too, both legs take the stance torques.
+  pair.estimate.legs[1].raw_contact = true;
+  pair.estimate.legs[1].phase = Phase::Ground;
+  const Command both = pair.controller->update(pair.estimate);
+  EXPECT_NE(both.legs[1].hip_torque[kAxisX],
+            leg_servo_torque(landing.hip_angle[kAxisX], partner.hip_angle[kAxisX], landing.hip_rate[kAxisX],
+                             gains.k1, gains.k2));
+  EXPECT_GT(std::abs(both.legs[1].hip_torque[kAxisX]), 100);  // k4 * roll rate and the thrust feed-forward
 }
 
 TEST(VirtualLeg, YawServoOpposesYawAndItsRate) {

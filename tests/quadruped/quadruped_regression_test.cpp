@@ -7,9 +7,7 @@
 // amplitude 0.01 rad/s; `./quadruped --gait G --dim D --duration 60
 // --perturb-seed N`), widened by about their own width again: a change in the
 // laws moves these figures far more, rounding-level differences between
-// builds do not. Pace (3D) does not hold (SPEC 5: open problem; measured 20/20
-// falls within 3 s at the default command, 2/20 even hopping in place) and has
-// no behaviour test here: it is reported, not guarded.
+// builds do not. Each spec loads for its gait (its [gait.<name>.*] values).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -67,17 +65,26 @@ struct Ensemble : test::Ensemble {
 using test::forward_at_max_speed;
 using test::telemetry_bytes;
 
-Ensemble run_ensemble(const RobotSpec& spec, const std::string& gait, int runs = 20, double duration_s = 60) {
+// The ensemble of the gait the spec was loaded for.
+Ensemble run_ensemble(const RobotSpec& spec, int runs = 20, double duration_s = 60) {
   std::vector<std::unique_ptr<TouchdownWatcher>> watchers;
   Ensemble e;
   static_cast<test::Ensemble&>(e) =
-      test::run_ensemble(spec, test::forward_run(spec, duration_s, gait), runs, 0.01, [&](int) {
+      test::run_ensemble(spec, test::forward_run(spec, duration_s, spec.gait), runs, 0.01, [&](int) {
         watchers.push_back(std::make_unique<TouchdownWatcher>());
         return watchers.back().get();
       });
-  for (const auto& watcher : watchers) e.sync.add(*watcher, gait_named(gait));
+  for (const auto& watcher : watchers) e.sync.add(*watcher, gait_named(spec.gait));
   return e;
 }
+
+// The 5 ms design step (sim.step = 0.005) with the settings that hold there:
+// at 5 ms the shipped k4 = 300 flips the stance torque's sign every step and
+// the full flight force ks*(l_s + max) slams the slider through its stop.
+const std::vector<Override> kDesignStep = {{"sim.step", "0.005"},
+                                           {"controller.k4", "200"},
+                                           {"controller.k5", "40"},
+                                           {"controller.flight_force_limit", "200"}};
 
 // The acceptance: forward faster than 0.5 m/s and no faster than the
 // command + 20 %, yaw at the end within 15 deg, lateral drift under 1 m.
@@ -100,8 +107,8 @@ void expect_pairs_alternate(const Ensemble& e, double min_stances) {
 }
 
 TEST(Quadruped, Trot3DHoldsForAMinuteInEveryPerturbedRun) {
-  const RobotSpec spec = test::shipped_robot("quadruped3d.toml");
-  const Ensemble e = run_ensemble(spec, "trot");
+  const RobotSpec spec = test::shipped_robot("quadruped3d.toml", {}, "trot");
+  const Ensemble e = run_ensemble(spec);
   expect_acceptance(e, spec);
   // Measured 87-89 stances per pair in 60 s.
   expect_pairs_alternate(e, 84);
@@ -120,26 +127,22 @@ TEST(Quadruped, Trot3DHoldsForAMinuteInEveryPerturbedRun) {
 }
 
 TEST(Quadruped, Trot3DHoldsAtTheDesignStepOf5msWithTheThesisStanceGainsAndACappedFlightForce) {
-  // At 5 ms the shipped k4 = 300 flips the stance torque's sign every step and
-  // the full flight force ks*(l_s + max) slams the slider through its stop:
-  // every run falls within 3.4 s. The thesis's k4 200, k5 40 and a 200 N cap hold.
-  const RobotSpec spec = test::shipped_robot("quadruped3d.toml", {{"sim.step", "0.005"},
-                                                                  {"controller.k4", "200"},
-                                                                  {"controller.k5", "40"},
-                                                                  {"controller.flight_force_limit", "200"}});
-  const Ensemble e = run_ensemble(spec, "trot");
+  // With the shipped files every run falls within 3.4 s; the thesis's k4 200,
+  // k5 40 and a 200 N flight-force cap hold.
+  const RobotSpec spec = test::shipped_robot("quadruped3d.toml", kDesignStep, "trot");
+  const Ensemble e = run_ensemble(spec);
   expect_acceptance(e, spec);
-  expect_pairs_alternate(e, 80);  // measured 85-87
-  // Measured 0.930-0.984 m/s, pitch RMS 0.50-0.59 deg, |yaw_end| <= 0.58 deg, |drift_y| <= 0.41 m.
-  EXPECT_ALL_IN(e, "speed_x_mean_mps", 0.88, 1.03);
-  EXPECT_ALL_IN(e, "pitch_rms_deg", 0.42, 0.68);
+  expect_pairs_alternate(e, 80);  // measured 86-87
+  // Measured 0.926-1.036 m/s, pitch RMS 0.49-0.64 deg, |yaw_end| <= 0.95 deg, |drift_y| <= 0.55 m.
+  EXPECT_ALL_IN(e, "speed_x_mean_mps", 0.87, 1.09);
+  EXPECT_ALL_IN(e, "pitch_rms_deg", 0.42, 0.72);
   EXPECT_LT(e.max_abs("yaw_end_deg"), 1.5);
   EXPECT_LT(e.max_abs("drift_y_m"), 0.8);
 }
 
 TEST(Quadruped, Bound3DHoldsForAMinuteInEveryPerturbedRun) {
-  const RobotSpec spec = test::shipped_robot("quadruped3d.toml");
-  const Ensemble e = run_ensemble(spec, "bound");
+  const RobotSpec spec = test::shipped_robot("quadruped3d.toml", {}, "bound");
+  const Ensemble e = run_ensemble(spec);
   // Seeds 1-20 hold; the bound is marginal beyond them (seeds 1-100: 4 falls, at 8.8-18.5 s).
   expect_acceptance(e, spec);
   // Measured 83-85 stances per pair.
@@ -160,11 +163,11 @@ TEST(Quadruped, Bound3DHoldsForAMinuteInEveryPerturbedRun) {
 }
 
 TEST(Quadruped, Trot2DHoldsForAMinuteInEveryPerturbedRun) {
-  const RobotSpec spec = test::shipped_robot("quadruped2d.toml");
-  const Ensemble e = run_ensemble(spec, "trot");
+  const RobotSpec spec = test::shipped_robot("quadruped2d.toml", {}, "trot");
+  const Ensemble e = run_ensemble(spec);
   expect_acceptance(e, spec);
   expect_pairs_alternate(e, 84);  // measured 88-89
-  // Measured 0.928-0.987 m/s.
+  // Measured 0.895-0.949 m/s.
   EXPECT_ALL_IN(e, "speed_x_mean_mps", 0.87, 1.05);
   // Measured pitch RMS 0.408-0.424 deg: level.
   EXPECT_ALL_IN(e, "pitch_rms_deg", 0.38, 0.45);
@@ -177,8 +180,8 @@ TEST(Quadruped, Trot2DHoldsForAMinuteInEveryPerturbedRun) {
 }
 
 TEST(Quadruped, Bound2DHoldsForAMinuteInEveryPerturbedRun) {
-  const RobotSpec spec = test::shipped_robot("quadruped2d.toml");
-  const Ensemble e = run_ensemble(spec, "bound");
+  const RobotSpec spec = test::shipped_robot("quadruped2d.toml", {}, "bound");
+  const Ensemble e = run_ensemble(spec);
   expect_acceptance(e, spec);  // seeds 1-80: no fall
   expect_pairs_alternate(e, 80);  // measured 83-85
   // Measured 1.110-1.122 m/s.
@@ -192,6 +195,40 @@ TEST(Quadruped, Bound2DHoldsForAMinuteInEveryPerturbedRun) {
   EXPECT_ALL_IN(e, "hop_period_median_s", 0.345, 0.39);
 }
 
+TEST(Quadruped, Pace3DHoldsForAMinuteInEveryPerturbedRun) {
+  const RobotSpec spec = test::shipped_robot("quadruped3d.toml", {}, "pace");
+  const Ensemble e = run_ensemble(spec);
+  // Seeds 1-100 hold, also with 0.05 rad/s spins (20 runs) and over 120 s (20 runs).
+  expect_acceptance(e, spec);
+  expect_pairs_alternate(e, 86);  // measured 90-91
+  // Measured 0.951-1.000 m/s for the 1.2 command.
+  EXPECT_ALL_IN(e, "speed_x_mean_mps", 0.90, 1.05);
+  // It rocks about x, as a pace does: roll RMS 8.52-8.69 deg, swinging to
+  // 15.5-17.3 deg; pitch stays level (RMS 0.39-0.42 deg).
+  EXPECT_ALL_IN(e, "roll_rms_deg", 8.3, 8.9);
+  EXPECT_ALL_IN(e, "roll_max_abs_deg", 13.5, 19.5);
+  EXPECT_ALL_IN(e, "pitch_rms_deg", 0.36, 0.45);
+  // Measured |yaw_end| <= 8.8 deg, |drift_y| <= 0.13 m.
+  EXPECT_LT(e.max_abs("yaw_end_deg"), 13);
+  EXPECT_LT(e.max_abs("drift_y_m"), 0.3);
+  // Measured apex 0.549-0.551 m (the pace's lower extension force), period 0.328-0.332 s.
+  EXPECT_ALL_IN(e, "apex_median_m", 0.545, 0.555);
+  EXPECT_ALL_IN(e, "hop_period_median_s", 0.32, 0.34);
+}
+
+TEST(Quadruped, Pace3DHoldsAtTheDesignStepOf5msWithTheTrotsSettings) {
+  const RobotSpec spec = test::shipped_robot("quadruped3d.toml", kDesignStep, "pace");
+  const Ensemble e = run_ensemble(spec);
+  expect_acceptance(e, spec);
+  expect_pairs_alternate(e, 82);  // measured 85-86
+  // Measured 0.917-0.973 m/s, roll RMS 12.8-13.1 deg (it rocks more than at 4 ms),
+  // |yaw_end| <= 8.9 deg, |drift_y| <= 0.45 m.
+  EXPECT_ALL_IN(e, "speed_x_mean_mps", 0.86, 1.03);
+  EXPECT_ALL_IN(e, "roll_rms_deg", 12.5, 13.4);
+  EXPECT_LT(e.max_abs("yaw_end_deg"), 13);
+  EXPECT_LT(e.max_abs("drift_y_m"), 0.8);
+}
+
 TEST(Quadruped, PairsLandTheirTwoFeetTogether) {
   // Both legs of a pair servo to the same angle and length in flight, so they
   // land within a step or two (Raibert 1986). A bound pair shares its hips'
@@ -203,11 +240,14 @@ TEST(Quadruped, PairsLandTheirTwoFeetTogether) {
     long max_gap;  // steps between the two touchdowns of a pair
   };
   // Measured (5 runs x 60 s each): bound 2D/3D every touchdown in the same
-  // step; trot 2D and 3D all within 1 step (about half in the same step).
+  // step; trot 2D and 3D all within 1 step (about half in the same step);
+  // pace within 1 step but 4 of 1818 touchdowns, which were 2 apart (its
+  // fore-aft pair lands one foot first when the body pitches).
   for (const Case& c : {Case{"quadruped2d.toml", "bound", 0}, Case{"quadruped3d.toml", "bound", 0},
-                        Case{"quadruped2d.toml", "trot", 1}, Case{"quadruped3d.toml", "trot", 1}}) {
+                        Case{"quadruped2d.toml", "trot", 1}, Case{"quadruped3d.toml", "trot", 1},
+                        Case{"quadruped3d.toml", "pace", 2}}) {
     SCOPED_TRACE(std::string(c.file) + " " + c.gait);
-    const Ensemble e = run_ensemble(test::shipped_robot(c.file), c.gait, 5, 60);
+    const Ensemble e = run_ensemble(test::shipped_robot(c.file, {}, c.gait), 5, 60);
     EXPECT_EQ(e.falls, 0);
     EXPECT_GT(e.sync.touchdowns, 5 * 4 * 80);  // four feet, ~84-89 stances each per run
     EXPECT_LE(e.sync.max_gap, c.max_gap);
@@ -216,7 +256,7 @@ TEST(Quadruped, PairsLandTheirTwoFeetTogether) {
 
 TEST(Quadruped, SameRunTwiceGivesIdenticalTelemetry) {
   for (const std::string gait : {"trot", "pace", "bound"}) {
-    const RobotSpec spec = test::shipped_robot("quadruped3d.toml");
+    const RobotSpec spec = test::shipped_robot("quadruped3d.toml", {}, gait);
     RunRequest request;
     request.command = forward_at_max_speed(spec);
     request.initial = perturbed_start(spec.dim, 7, 0.01);

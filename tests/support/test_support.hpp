@@ -10,8 +10,10 @@ namespace hopsim::test {
 
 inline std::string robot_path(const std::string& file) { return std::string(HOPSIM_SOURCE_DIR) + "/robots/" + file; }
 
-inline RobotSpec shipped_robot(const std::string& file, const std::vector<Override>& overrides = {}) {
-  return load_robot_spec(robot_path(file), overrides);
+// A quadruped's file loads for one gait (default trot): its [gait.*] values.
+inline RobotSpec shipped_robot(const std::string& file, const std::vector<Override>& overrides = {},
+                               const std::string& gait = {}) {
+  return load_robot_spec(robot_path(file), overrides, gait);
 }
 
 inline std::string program(const std::string& name) { return std::string(HOPSIM_BINARY_DIR) + "/" + name; }

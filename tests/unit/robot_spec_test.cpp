@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -34,9 +35,10 @@ std::string replace_line(std::string text, const std::string& starts_with, const
   return text.replace(begin, (end == std::string::npos ? text.size() : end) - begin, line);
 }
 
-std::string error_of(const std::string& text, const std::vector<Override>& overrides = {}) {
+std::string error_of(const std::string& text, const std::vector<Override>& overrides = {},
+                     const std::string& gait = {}) {
   try {
-    parse_robot_spec(text, "robot.toml", overrides);
+    parse_robot_spec(text, "robot.toml", overrides, gait);
   } catch (const InputError& e) {
     std::string message = e.what();
     EXPECT_EQ(message.find('\n'), std::string::npos) << "one line: " << message;
@@ -140,6 +142,40 @@ TEST(RobotSpec, OverridesAreValidatedLikeTheFile) {
   Override o = parse_override("render.camera_offset=[1, 2, 3]");
   EXPECT_EQ(o.key, "render.camera_offset");
   EXPECT_EQ(o.value, "[1, 2, 3]");
+}
+
+TEST(GaitSections, TheChosenGaitsValuesReplaceTheFilesAndSetStillWins) {
+  const RobotSpec trot = test::shipped_robot("quadruped3d.toml");
+  EXPECT_EQ(trot.gait, "trot");
+  EXPECT_EQ(trot.controller.extension_force, 400);
+  EXPECT_TRUE(std::isinf(trot.controller.pitch_torque_limit));
+  const RobotSpec pace = test::shipped_robot("quadruped3d.toml", {}, "pace");
+  EXPECT_EQ(pace.gait, "pace");
+  EXPECT_EQ(pace.controller.extension_force, 150);
+  EXPECT_EQ(pace.controller.pitch_torque_limit, 200);
+  EXPECT_EQ(pace.controller.ks, trot.controller.ks);  // the rest is the file's
+  const RobotSpec set = test::shipped_robot("quadruped3d.toml", {{"controller.extension_force", "300"}}, "pace");
+  EXPECT_EQ(set.controller.extension_force, 300);
+  EXPECT_EQ(set.controller.pitch_torque_limit, 200);
+  // Robots without gaits take none.
+  EXPECT_EQ(test::shipped_robot("monopod3d.toml").gait, "");
+}
+
+TEST(GaitSections, BadSectionsAreNamedWithTheirGait) {
+  const std::string quadruped = shipped_text("quadruped3d.toml");
+  auto with = [&](const std::string& section) { return quadruped + "\n" + section + "\n"; };
+  EXPECT_EQ(error_of(with("[gait.gallop.controller]\nk1 = 1.0")),
+            "robot.toml: gait.gallop: gait \"gallop\": unknown (known gaits: trot, pace, bound)");
+  EXPECT_EQ(error_of(with("[gait.trot.controller]\nbogus = 1.0")).rfind("robot.toml: gait.trot.controller.bogus: unknown key", 0), 0u);
+  EXPECT_NE(error_of(with("[gait.trot.robot]\nname = \"x\"")).find("robot.* cannot vary by gait"), std::string::npos);
+  // A bad value names the gait even when another gait runs.
+  EXPECT_EQ(error_of(with("[gait.bound.controller]\nk1 = -1.0"), {}, "trot"),
+            "robot.toml: gait.bound: controller.k1: must be >= 0, got -1");
+  EXPECT_EQ(error_of(with("[gait.pace]\nk1 = 1.0")).rfind("robot.toml: gait.pace.k1: unknown key", 0), 0u);
+  EXPECT_EQ(error_of(shipped_text("monopod2d.toml") + "\n[gait.trot.controller]\nk1 = 1.0\n"),
+            "robot.toml: gait: only a quadruped's file has gait sections ([gait.<name>.<section>])");
+  EXPECT_EQ(error_of(shipped_text("monopod2d.toml"), {}, "trot"), "robot.toml: gait \"trot\": only a quadruped has gaits");
+  EXPECT_EQ(error_of(quadruped, {}, "gallop"), "robot.toml: gait \"gallop\": unknown (known gaits: trot, pace, bound)");
 }
 
 TEST(RobotSpec, MissingFileIsNamed) {
