@@ -143,7 +143,8 @@ TEST(Quadruped, Trot3DHoldsAtTheDesignStepOf5msWithTheThesisStanceGainsAndACappe
 TEST(Quadruped, Bound3DHoldsForAMinuteInEveryPerturbedRun) {
   const RobotSpec spec = test::shipped_robot("quadruped3d.toml", {}, "bound");
   const Ensemble e = run_ensemble(spec);
-  // Seeds 1-20 hold; the bound is marginal beyond them (seeds 1-100: 4 falls, at 8.8-18.5 s).
+  // Seeds 1-100 hold, also with 0.05 rad/s spins (20 runs). Before a foot not
+  // yet down kept its partner's angle, seeds 1-100 fell 4 times (at 8.8-18.5 s).
   expect_acceptance(e, spec);
   // Measured 83-85 stances per pair.
   expect_pairs_alternate(e, 80);

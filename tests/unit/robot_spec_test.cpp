@@ -157,6 +157,10 @@ TEST(GaitSections, TheChosenGaitsValuesReplaceTheFilesAndSetStillWins) {
   const RobotSpec set = test::shipped_robot("quadruped3d.toml", {{"controller.extension_force", "300"}}, "pace");
   EXPECT_EQ(set.controller.extension_force, 300);
   EXPECT_EQ(set.controller.pitch_torque_limit, 200);
+  // Any section but robot can vary by gait.
+  const std::string text = shipped_text("quadruped3d.toml") + "\n[gait.bound.slider]\nmiddle_stop = 0.16\n";
+  EXPECT_EQ(parse_robot_spec(text, "robot.toml", {}, "bound").slider.middle_stop, 0.16);
+  EXPECT_EQ(parse_robot_spec(text, "robot.toml", {}, "trot").slider.middle_stop, 0.15);
   // Robots without gaits take none.
   EXPECT_EQ(test::shipped_robot("monopod3d.toml").gait, "");
 }
