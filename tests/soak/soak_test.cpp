@@ -60,7 +60,7 @@ struct SoakCase {
 class Soak : public testing::TestWithParam<SoakCase> {};
 
 TEST_P(Soak, HoldsForAnHourWithFlatCostAndMemory) {
-  const RobotSpec spec = test::shipped_robot(GetParam().robot_file);
+  const RobotSpec spec = test::shipped_robot(GetParam().robot_file, {}, GetParam().gait);
   auto run_for = [&](double duration_s, WindowTimer& timer) {
     RunRequest request;
     request.command.velocity = {spec.controller.max_speed, 0};
@@ -91,9 +91,8 @@ TEST_P(Soak, HoldsForAnHourWithFlatCostAndMemory) {
 INSTANTIATE_TEST_SUITE_P(EveryRobotAndGait, Soak,
                          testing::Values(SoakCase{"monopod2d.toml", ""}, SoakCase{"monopod3d.toml", ""},
                                          SoakCase{"biped.toml", ""}, SoakCase{"quadruped3d.toml", "trot"},
-                                         SoakCase{"quadruped3d.toml", "bound"}, SoakCase{"quadruped2d.toml", "trot"},
-                                         SoakCase{"quadruped2d.toml", "bound"}),
-                         // Pace is left out: it does not hold for a minute (README, Quadruped).
+                                         SoakCase{"quadruped3d.toml", "pace"}, SoakCase{"quadruped3d.toml", "bound"},
+                                         SoakCase{"quadruped2d.toml", "trot"}, SoakCase{"quadruped2d.toml", "bound"}),
                          [](const auto& info) {
                            std::string name = info.param.robot_file;
                            name = name.substr(0, name.find('.')) + "_" + info.param.gait;
