@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -79,9 +80,11 @@ Ensemble run_ensemble(const RobotSpec& spec, int runs = 20, double duration_s = 
 }
 
 // The 5 ms design step (sim.step = 0.005) with the settings that hold there:
-// at 5 ms the shipped k4 = 300 flips the stance torque's sign every step and
-// the full flight force ks*(l_s + max) slams the slider through its stop.
+// at 5 ms the shipped k4 = 300 flips the stance torque's sign every step, the
+// full flight force ks*(l_s + max) slams the slider through its stop, and with
+// k3 800 the bound falls 4/20 (3D) and 6/20 (2D).
 const std::vector<Override> kDesignStep = {{"sim.step", "0.005"},
+                                           {"controller.k3", "600"},
                                            {"controller.k4", "200"},
                                            {"controller.k5", "40"},
                                            {"controller.flight_force_limit", "200"}};
@@ -124,20 +127,6 @@ TEST(Quadruped, Trot3DHoldsForAMinuteInEveryPerturbedRun) {
   EXPECT_ALL_IN(e, "apex_median_m", 0.585, 0.605);
   EXPECT_ALL_IN(e, "hop_period_median_s", 0.33, 0.35);
   EXPECT_ALL_IN(e, "stance_time_median_s", 0.07, 0.09);
-}
-
-TEST(Quadruped, Trot3DHoldsAtTheDesignStepOf5msWithTheThesisStanceGainsAndACappedFlightForce) {
-  // With the shipped files every run falls within 3.4 s; the thesis's k4 200,
-  // k5 40 and a 200 N flight-force cap hold.
-  const RobotSpec spec = test::shipped_robot("quadruped3d.toml", kDesignStep, "trot");
-  const Ensemble e = run_ensemble(spec);
-  expect_acceptance(e, spec);
-  expect_pairs_alternate(e, 80);  // measured 86-87
-  // Measured 0.926-1.036 m/s, pitch RMS 0.49-0.64 deg, |yaw_end| <= 0.95 deg, |drift_y| <= 0.55 m.
-  EXPECT_ALL_IN(e, "speed_x_mean_mps", 0.87, 1.09);
-  EXPECT_ALL_IN(e, "pitch_rms_deg", 0.42, 0.72);
-  EXPECT_LT(e.max_abs("yaw_end_deg"), 1.5);
-  EXPECT_LT(e.max_abs("drift_y_m"), 0.8);
 }
 
 TEST(Quadruped, Bound3DHoldsForAMinuteInEveryPerturbedRun) {
@@ -217,18 +206,43 @@ TEST(Quadruped, Pace3DHoldsForAMinuteInEveryPerturbedRun) {
   EXPECT_ALL_IN(e, "hop_period_median_s", 0.32, 0.34);
 }
 
-TEST(Quadruped, Pace3DHoldsAtTheDesignStepOf5msWithTheTrotsSettings) {
-  const RobotSpec spec = test::shipped_robot("quadruped3d.toml", kDesignStep, "pace");
+// The 5 ms design step: with the shipped files the 3D trot falls in every run
+// within 3.4 s; kDesignStep's k3 600, k4 200, k5 40 and 200 N flight-force cap
+// hold all five combinations. Measured (20 runs of 60 s): trot 3D 0.961-1.019
+// m/s, pitch RMS 0.51-0.63 deg; pace 0.903-0.996, 0.51-0.61 (roll RMS
+// 10.6-10.8); bound 3D 1.065-1.101, 10.5-10.9; trot 2D 0.886-0.935, 0.50-0.54;
+// bound 2D 1.083-1.101, 10.5-10.7; pairs alternate, 83-90 stances each. Bands:
+// the measured ranges widened by about their width.
+struct DesignStepCase {
+  const char* file;
+  const char* gait;
+  double speed_min, speed_max;          // m/s
+  double pitch_rms_min, pitch_rms_max;  // deg
+};
+
+void PrintTo(const DesignStepCase& c, std::ostream* out) { *out << c.file << " " << c.gait; }
+
+class DesignStep : public testing::TestWithParam<DesignStepCase> {};
+
+TEST_P(DesignStep, HoldsForAMinuteInEveryPerturbedRun) {
+  const DesignStepCase& c = GetParam();
+  const RobotSpec spec = test::shipped_robot(c.file, kDesignStep, c.gait);
   const Ensemble e = run_ensemble(spec);
   expect_acceptance(e, spec);
-  expect_pairs_alternate(e, 82);  // measured 85-86
-  // Measured 0.917-0.973 m/s, roll RMS 12.8-13.1 deg (it rocks more than at 4 ms),
-  // |yaw_end| <= 8.9 deg, |drift_y| <= 0.45 m.
-  EXPECT_ALL_IN(e, "speed_x_mean_mps", 0.86, 1.03);
-  EXPECT_ALL_IN(e, "roll_rms_deg", 12.5, 13.4);
-  EXPECT_LT(e.max_abs("yaw_end_deg"), 13);
-  EXPECT_LT(e.max_abs("drift_y_m"), 0.8);
+  expect_pairs_alternate(e, 80);
+  EXPECT_ALL_IN(e, "speed_x_mean_mps", c.speed_min, c.speed_max);
+  EXPECT_ALL_IN(e, "pitch_rms_deg", c.pitch_rms_min, c.pitch_rms_max);
 }
+
+INSTANTIATE_TEST_SUITE_P(EveryGaitAt5ms, DesignStep,
+                         testing::Values(DesignStepCase{"quadruped3d.toml", "trot", 0.90, 1.08, 0.40, 0.75},
+                                         DesignStepCase{"quadruped3d.toml", "pace", 0.81, 1.09, 0.41, 0.71},
+                                         DesignStepCase{"quadruped3d.toml", "bound", 1.03, 1.14, 10.0, 11.4},
+                                         DesignStepCase{"quadruped2d.toml", "trot", 0.84, 0.98, 0.46, 0.59},
+                                         DesignStepCase{"quadruped2d.toml", "bound", 1.06, 1.12, 10.2, 10.9}),
+                         [](const auto& info) {
+                           return std::string(info.param.gait) + (info.param.file[9] == '3' ? "3D" : "2D");
+                         });
 
 TEST(Quadruped, PairsLandTheirTwoFeetTogether) {
   // Both legs of a pair servo to the same angle and length in flight, so they

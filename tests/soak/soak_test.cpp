@@ -6,6 +6,7 @@
 #include <time.h>
 
 #include <cmath>
+#include <ostream>
 #include <string>
 
 #include "hopsim/run.hpp"
@@ -56,6 +57,8 @@ struct SoakCase {
   const char* robot_file;
   const char* gait;
 };
+
+void PrintTo(const SoakCase& c, std::ostream* out) { *out << c.robot_file << " " << c.gait; }
 
 class Soak : public testing::TestWithParam<SoakCase> {};
 
