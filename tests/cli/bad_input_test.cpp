@@ -39,6 +39,12 @@ TEST_F(BadInput, EveryRobotProgramRejectsBadOptions) {
   expect_rejected("--gait gallop", "--gait", "quadruped");
   expect_rejected("--dim 2 --gait pace", "same as --gait trot", "quadruped");
   expect_rejected("--dim 3", "--dim", "biped");
+  // A robot file's gait sections are checked whichever gait runs.
+  std::ofstream(dir_ / "gaits.toml") << slurp(test::robot_path("quadruped3d.toml"))
+                                     << "\n[gait.bound.controller]\nk1 = -1.0\n";
+  expect_rejected("--robot gaits.toml --gait trot", "gaits.toml: gait.bound: controller.k1: must be >= 0, got -1",
+                  "quadruped");
+  fs::remove(dir_ / "gaits.toml");
   EXPECT_EQ(files(), std::vector<std::string>{});
 }
 
