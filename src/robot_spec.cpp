@@ -407,10 +407,9 @@ void apply_gait_section(toml::table& table, RobotKind kind, const std::string& g
       if (name == gait && !origin.overridden.count(key)) chosen.emplace_back(key, value);
     }
   }
-  toml::table kept;
-  for (const auto& [key, value] : chosen) insert_at_path(kept, key, *value, "gait." + gait + "." + key, origin.file);
+  // Copies, made before the gait tables (which hold the originals) go.
+  for (const auto& [key, value] : chosen) insert_at_path(table, key, *value, "gait." + gait, origin.file);
   table.erase("gait");
-  for (const auto& [key, value] : chosen) insert_at_path(table, key, *kept.at_path(key).node(), "gait." + gait, origin.file);
 }
 
 }  // namespace
