@@ -81,10 +81,7 @@ void QuadrupedController::fly(const Estimate& e, const Frame& f, const VirtualLe
     const int leg = pair.legs[i];
     const LegEstimate& in = e.legs[leg];
     LegCommand& c = out.legs[leg];
-    for (int axis = 0; axis < axis_count_; ++axis) {
-      c.hip_angle_desired[axis] = target[axis];
-      c.hip_torque[axis] = leg_servo_torque(in.hip_angle[axis], target[axis], in.hip_rate[axis], gains.k1, gains.k2);
-    }
+    servo_leg(in, target, c);
     c.slider_lower_stop = spec_.slider.lower_stop;
     // Capped: the unloaded 0.35 kg slider needs little force to extend, and
     // the full ks*(l_s + max) slams it into its stop (at 5 ms steps it
@@ -143,11 +140,7 @@ void QuadrupedController::stand(const Estimate& e, const Frame& f, const Virtual
       // This foot is not (yet, or no longer) down while its partner is: the
       // stance torques would swing it freely (in the pace, by 10 degrees in
       // one step before it lands), so it keeps its partner's hip angles.
-      const AxisPair& partner = e.legs[pair.legs[1 - i]].hip_angle;
-      for (int axis = 0; axis < axis_count_; ++axis) {
-        c.hip_angle_desired[axis] = partner[axis];
-        c.hip_torque[axis] = leg_servo_torque(in.hip_angle[axis], partner[axis], in.hip_rate[axis], gains.k1, gains.k2);
-      }
+      servo_leg(in, e.legs[pair.legs[1 - i]].hip_angle, c);
     }
     // Medium limit: the standing legs never get short enough for the
     // retracted resting feet to reach the ground.
@@ -167,12 +160,17 @@ void QuadrupedController::rest(const Estimate& e, const VirtualLeg& active, cons
   for (int leg : resting.legs) {
     const LegEstimate& in = e.legs[leg];
     LegCommand& c = out.legs[leg];
-    for (int axis = 0; axis < axis_count_; ++axis) {
-      c.hip_angle_desired[axis] = mirrored[axis];
-      c.hip_torque[axis] = leg_servo_torque(in.hip_angle[axis], mirrored[axis], in.hip_rate[axis], gains.k1, gains.k2);
-    }
+    servo_leg(in, mirrored, c);
     c.slider_lower_stop = spec_.slider.lower_stop;
     c.slider_force = gains.retraction_force;
+  }
+}
+
+void QuadrupedController::servo_leg(const LegEstimate& in, const AxisPair& target, LegCommand& out) const {
+  for (int axis = 0; axis < axis_count_; ++axis) {
+    out.hip_angle_desired[axis] = target[axis];
+    out.hip_torque[axis] = leg_servo_torque(in.hip_angle[axis], target[axis], in.hip_rate[axis],
+                                            spec_.controller.k1, spec_.controller.k2);
   }
 }
 

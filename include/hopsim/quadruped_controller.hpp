@@ -41,6 +41,8 @@ class QuadrupedController final : public Controller {
   void fly(const Estimate& e, const Frame& f, const VirtualLeg& pair, Command& out) const;
   void stand(const Estimate& e, const Frame& f, const VirtualLeg& pair, Command& out) const;
   void rest(const Estimate& e, const VirtualLeg& active, const VirtualLeg& resting, Command& out) const;
+  // The flight servo (eq. 2.3) of one leg to hip angles, on each hip axis.
+  void servo_leg(const LegEstimate& in, const AxisPair& target, LegCommand& out) const;
 
   const RobotSpec& spec_;
   MotionCommand command_;
