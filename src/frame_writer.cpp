@@ -3,7 +3,6 @@
 #include <pthread.h>
 #include <signal.h>
 #include <sys/wait.h>
-#include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -19,16 +18,11 @@
 
 #include "hopsim/errors.hpp"
 #include "hopsim/png_image.hpp"
+#include "hopsim/thread_clock.hpp"
 
 namespace hopsim {
 
 namespace {
-
-double thread_cpu_seconds() {
-  timespec now{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
-  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
-}
 
 // frame_000001.png for frame index 0.
 std::string frame_path(const std::string& directory, int index) {

@@ -32,12 +32,7 @@ Ensemble run_ensemble(const RobotSpec& spec, int runs, double duration_s) {
 }
 
 void expect_alternating(const Ensemble& e, long min_stances) {
-  for (size_t i = 0; i < e.summaries.size(); ++i) {
-    const double first = e.summaries[i].number("stance_count_leg1");
-    const double second = e.summaries[i].number("stance_count_leg2");
-    EXPECT_LE(std::abs(first - second), 1) << "seed " << i + 1;
-    EXPECT_GE(std::min(first, second), min_stances) << "seed " << i + 1;
-  }
+  test::expect_alternating(e, "stance_count_leg1", "stance_count_leg2", min_stances);
 }
 
 TEST(Biped, HopsForwardForAMinuteOnAlternatingLegsInEveryPerturbedRun) {

@@ -101,12 +101,7 @@ void expect_acceptance(const Ensemble& e, const RobotSpec& spec) {
 
 // The two virtual legs take turns: as many stances each, about one per 0.68 s cycle.
 void expect_pairs_alternate(const Ensemble& e, double min_stances) {
-  for (size_t i = 0; i < e.summaries.size(); ++i) {
-    const double first = e.summaries[i].number("stance_count_pair1");
-    const double second = e.summaries[i].number("stance_count_pair2");
-    EXPECT_LE(std::abs(first - second), 1) << "seed " << i + 1;
-    EXPECT_GE(std::min(first, second), min_stances) << "seed " << i + 1;
-  }
+  test::expect_alternating(e, "stance_count_pair1", "stance_count_pair2", min_stances);
 }
 
 TEST(Quadruped, Trot3DHoldsForAMinuteInEveryPerturbedRun) {

@@ -3,23 +3,17 @@
 // minutes to the last (CPU time of this thread, compared within one run).
 #include <gtest/gtest.h>
 #include <sys/resource.h>
-#include <time.h>
 
 #include <cmath>
 #include <ostream>
 #include <string>
 
 #include "hopsim/run.hpp"
+#include "hopsim/thread_clock.hpp"
 #include "test_support.hpp"
 
 namespace hopsim {
 namespace {
-
-double thread_cpu_s() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 long peak_rss_kib() {
   rusage usage{};
@@ -37,7 +31,7 @@ class WindowTimer final : public StepObserver {
     const Estimate& e = sim.estimate();
     finite_ = finite_ && std::isfinite(e.position[0]) && std::isfinite(e.position[2]) && std::isfinite(e.velocity[0]) &&
               std::isfinite(e.angles.pitch) && std::isfinite(e.angles.roll);
-    const double now = thread_cpu_s();
+    const double now = thread_cpu_seconds();
     if (t >= 60 && t < 660) early_ += now - previous_;
     if (t >= late_start_) late_ += now - previous_;
     previous_ = now;
@@ -48,7 +42,7 @@ class WindowTimer final : public StepObserver {
 
  private:
   double late_start_;
-  double previous_ = thread_cpu_s();
+  double previous_ = thread_cpu_seconds();
   double early_ = 0, late_ = 0;
   bool finite_ = true;
 };

@@ -84,6 +84,18 @@ inline std::string telemetry_bytes(const RobotSpec& spec, const RunRequest& requ
   return bytes;
 }
 
+// Two legs (or virtual legs) take turns: in every run their stance counts
+// differ by at most one, and each stood at least min_stances times.
+inline void expect_alternating(const Ensemble& e, const std::string& first_key, const std::string& second_key,
+                               double min_stances) {
+  for (size_t i = 0; i < e.summaries.size(); ++i) {
+    const double first = e.summaries[i].number(first_key);
+    const double second = e.summaries[i].number(second_key);
+    EXPECT_LE(std::abs(first - second), 1) << "seed " << i + 1;
+    EXPECT_GE(std::min(first, second), min_stances) << "seed " << i + 1;
+  }
+}
+
 }  // namespace hopsim::test
 
 // Every run of the ensemble has the metric inside [low, high].
