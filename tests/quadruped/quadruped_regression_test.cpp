@@ -104,102 +104,99 @@ void expect_pairs_alternate(const Ensemble& e, double min_stances) {
   test::expect_alternating(e, "stance_count_pair1", "stance_count_pair2", min_stances);
 }
 
-TEST(Quadruped, Trot3DHoldsForAMinuteInEveryPerturbedRun) {
-  const RobotSpec spec = test::shipped_robot("quadruped3d.toml", {}, "trot");
+// One gait and dimension with its measured bands.
+struct Band {
+  const char* key;
+  double low, high;  // every run inside [low, high]
+};
+struct Bound {
+  const char* key;
+  double limit;  // every run's |value| below it; 0: exactly 0
+};
+struct GaitCase {
+  const char* file;
+  const char* gait;
+  double min_stances;  // per pair in 60 s
+  std::vector<Band> bands;
+  std::vector<Bound> bounds;
+  std::vector<Override> overrides = {};  // on the shipped file
+};
+
+void PrintTo(const GaitCase& c, std::ostream* out) { *out << c.file << " " << c.gait; }
+
+class Gaits : public testing::TestWithParam<GaitCase> {};
+
+TEST_P(Gaits, HoldForAMinuteInEveryPerturbedRun) {
+  const GaitCase& c = GetParam();
+  const RobotSpec spec = test::shipped_robot(c.file, c.overrides, c.gait);
   const Ensemble e = run_ensemble(spec);
   expect_acceptance(e, spec);
-  // Measured 87-89 stances per pair in 60 s.
-  expect_pairs_alternate(e, 84);
-  // Measured 0.992-1.076 m/s for the 1.2 command (the k6 placement settles short of it).
-  EXPECT_ALL_IN(e, "speed_x_mean_mps", 0.95, 1.12);
-  // Measured pitch RMS 0.38-0.44 deg, roll RMS 0.22-0.29 deg: it trots level.
-  EXPECT_ALL_IN(e, "pitch_rms_deg", 0.32, 0.50);
-  EXPECT_ALL_IN(e, "roll_rms_deg", 0.15, 0.36);
-  // Measured |yaw_end| <= 0.50 deg (stance yaw servo 100/30), |drift_y| <= 0.33 m.
-  EXPECT_LT(e.max_abs("yaw_end_deg"), 1.5);
-  EXPECT_LT(e.max_abs("drift_y_m"), 0.7);
-  // Measured apex 0.593-0.596 m, 0.340-0.344 s between touchdowns, 0.076-0.080 s stance per pair.
-  EXPECT_ALL_IN(e, "apex_median_m", 0.585, 0.605);
-  EXPECT_ALL_IN(e, "hop_period_median_s", 0.33, 0.35);
-  EXPECT_ALL_IN(e, "stance_time_median_s", 0.07, 0.09);
+  expect_pairs_alternate(e, c.min_stances);
+  for (const Band& band : c.bands) EXPECT_ALL_IN(e, band.key, band.low, band.high);
+  for (const Bound& bound : c.bounds) {
+    if (bound.limit == 0)
+      EXPECT_EQ(e.max_abs(bound.key), 0) << bound.key;
+    else
+      EXPECT_LT(e.max_abs(bound.key), bound.limit) << bound.key;
+  }
 }
 
-TEST(Quadruped, Bound3DHoldsForAMinuteInEveryPerturbedRun) {
-  const RobotSpec spec = test::shipped_robot("quadruped3d.toml", {}, "bound");
-  const Ensemble e = run_ensemble(spec);
-  // Seeds 1-100 hold, also with 0.05 rad/s spins (20 runs). Before a foot not
-  // yet down kept its partner's angle, seeds 1-100 fell 4 times (at 8.8-18.5 s).
-  expect_acceptance(e, spec);
-  // Measured 83-85 stances per pair.
-  expect_pairs_alternate(e, 80);
-  // Measured 1.109-1.125 m/s.
-  EXPECT_ALL_IN(e, "speed_x_mean_mps", 1.095, 1.14);
-  // Measured pitch RMS 9.41-9.90 deg, swinging to 20.3-21.6 deg (Raibert's bound: about +-20).
-  EXPECT_ALL_IN(e, "pitch_rms_deg", 8.9, 10.4);
-  EXPECT_ALL_IN(e, "pitch_max_abs_deg", 19, 23);
-  // Mirror-symmetric about x-z: the initial roll and yaw spins die out.
-  // Measured roll RMS < 3e-12 deg, |yaw_end| < 1e-11 deg, |drift_y| <= 0.006 m.
-  EXPECT_LT(e.max("roll_rms_deg"), 0.1);
-  EXPECT_LT(e.max_abs("yaw_end_deg"), 0.1);
-  EXPECT_LT(e.max_abs("drift_y_m"), 0.02);
-  // Measured apex 0.569-0.581 m (the body rises less than in the trot), period 0.360-0.372 s.
-  EXPECT_ALL_IN(e, "apex_median_m", 0.555, 0.595);
-  EXPECT_ALL_IN(e, "hop_period_median_s", 0.35, 0.38);
+std::string case_name(const testing::TestParamInfo<GaitCase>& info) {
+  return std::string(info.param.gait) + (info.param.file[9] == '3' ? "3D" : "2D");
 }
 
-TEST(Quadruped, Trot2DHoldsForAMinuteInEveryPerturbedRun) {
-  const RobotSpec spec = test::shipped_robot("quadruped2d.toml", {}, "trot");
-  const Ensemble e = run_ensemble(spec);
-  expect_acceptance(e, spec);
-  expect_pairs_alternate(e, 84);  // measured 88-89
-  // Measured 0.895-0.949 m/s.
-  EXPECT_ALL_IN(e, "speed_x_mean_mps", 0.87, 1.05);
-  // Measured pitch RMS 0.408-0.424 deg: level.
-  EXPECT_ALL_IN(e, "pitch_rms_deg", 0.38, 0.45);
-  // Planar by symmetry: nothing leaves the x-z plane.
-  EXPECT_EQ(e.max_abs("drift_y_m"), 0);
-  EXPECT_EQ(e.max("roll_rms_deg"), 0);
-  // Measured apex 0.591-0.594 m, period 0.340 s.
-  EXPECT_ALL_IN(e, "apex_median_m", 0.58, 0.60);
-  EXPECT_ALL_IN(e, "hop_period_median_s", 0.33, 0.35);
-}
-
-TEST(Quadruped, Bound2DHoldsForAMinuteInEveryPerturbedRun) {
-  const RobotSpec spec = test::shipped_robot("quadruped2d.toml", {}, "bound");
-  const Ensemble e = run_ensemble(spec);
-  expect_acceptance(e, spec);  // seeds 1-80: no fall
-  expect_pairs_alternate(e, 80);  // measured 83-85
-  // Measured 1.110-1.122 m/s.
-  EXPECT_ALL_IN(e, "speed_x_mean_mps", 1.095, 1.14);
-  // Measured pitch RMS 9.47-9.80 deg, swinging to 20.2-21.9 deg, leaning back 4.0-5.1 deg on average.
-  EXPECT_ALL_IN(e, "pitch_rms_deg", 9.0, 10.3);
-  EXPECT_ALL_IN(e, "pitch_max_abs_deg", 19, 23);
-  EXPECT_ALL_IN(e, "pitch_mean_deg", -6.0, -3.1);
-  // Measured apex 0.568-0.583 m, period 0.358-0.376 s.
-  EXPECT_ALL_IN(e, "apex_median_m", 0.555, 0.60);
-  EXPECT_ALL_IN(e, "hop_period_median_s", 0.345, 0.39);
-}
-
-TEST(Quadruped, Pace3DHoldsForAMinuteInEveryPerturbedRun) {
-  const RobotSpec spec = test::shipped_robot("quadruped3d.toml", {}, "pace");
-  const Ensemble e = run_ensemble(spec);
-  // Seeds 1-100 hold, also with 0.05 rad/s spins (20 runs) and over 120 s (20 runs).
-  expect_acceptance(e, spec);
-  expect_pairs_alternate(e, 86);  // measured 90-91
-  // Measured 0.951-1.000 m/s for the 1.2 command.
-  EXPECT_ALL_IN(e, "speed_x_mean_mps", 0.90, 1.05);
-  // It rocks about x, as a pace does: roll RMS 8.52-8.69 deg, swinging to
-  // 15.5-17.3 deg; pitch stays level (RMS 0.39-0.42 deg).
-  EXPECT_ALL_IN(e, "roll_rms_deg", 8.3, 8.9);
-  EXPECT_ALL_IN(e, "roll_max_abs_deg", 13.5, 19.5);
-  EXPECT_ALL_IN(e, "pitch_rms_deg", 0.36, 0.45);
-  // Measured |yaw_end| <= 8.8 deg, |drift_y| <= 0.13 m.
-  EXPECT_LT(e.max_abs("yaw_end_deg"), 13);
-  EXPECT_LT(e.max_abs("drift_y_m"), 0.3);
-  // Measured apex 0.549-0.551 m (the pace's lower extension force), period 0.328-0.332 s.
-  EXPECT_ALL_IN(e, "apex_median_m", 0.545, 0.555);
-  EXPECT_ALL_IN(e, "hop_period_median_s", 0.32, 0.34);
-}
+// The shipped 4 ms step.
+INSTANTIATE_TEST_SUITE_P(
+    At4ms, Gaits,
+    testing::Values(
+        // Trot 3D. Measured: 87-89 stances per pair; 0.994-1.084 m/s for the 1.2
+        // command (the k6 placement settles short of it); pitch RMS 0.39-0.46 deg,
+        // roll RMS 0.23-0.31 deg (it trots level); |yaw_end| <= 0.98 deg (stance
+        // yaw servo 100/30), |drift_y| <= 0.31 m; apex 0.593-0.597 m, 0.340-0.344 s
+        // between touchdowns, 0.076-0.080 s stance per pair.
+        GaitCase{"quadruped3d.toml", "trot", 84,
+                 {{"speed_x_mean_mps", 0.95, 1.12}, {"pitch_rms_deg", 0.32, 0.50}, {"roll_rms_deg", 0.15, 0.36},
+                  {"apex_median_m", 0.585, 0.605}, {"hop_period_median_s", 0.33, 0.35},
+                  {"stance_time_median_s", 0.07, 0.09}},
+                 {{"yaw_end_deg", 1.5}, {"drift_y_m", 0.7}}},
+        // Pace 3D. Seeds 1-100 hold, also with 0.05 rad/s spins (20 runs) and over
+        // 120 s (20 runs). Measured: 90-91 stances; 0.951-1.000 m/s; it rocks about
+        // x as a pace does, roll RMS 8.52-8.69 deg swinging to 15.5-17.3 deg, while
+        // pitch stays level (RMS 0.39-0.42 deg); |yaw_end| <= 8.8 deg, |drift_y| <=
+        // 0.13 m; apex 0.549-0.551 m (the pace's lower extension force), period
+        // 0.328-0.332 s.
+        GaitCase{"quadruped3d.toml", "pace", 86,
+                 {{"speed_x_mean_mps", 0.90, 1.05}, {"roll_rms_deg", 8.3, 8.9}, {"roll_max_abs_deg", 13.5, 19.5},
+                  {"pitch_rms_deg", 0.36, 0.45}, {"apex_median_m", 0.545, 0.555},
+                  {"hop_period_median_s", 0.32, 0.34}},
+                 {{"yaw_end_deg", 13}, {"drift_y_m", 0.3}}},
+        // Bound 3D. Seeds 1-100 hold, also with 0.05 rad/s spins (20 runs); before a
+        // foot not yet down kept its partner's angle, seeds 1-100 fell 4 times (at
+        // 8.8-18.5 s). Measured: 83-85 stances; 1.109-1.125 m/s; pitch RMS
+        // 9.41-9.90 deg, swinging to 20.3-21.6 deg (Raibert's bound: about +-20);
+        // mirror-symmetric about x-z, so the initial roll and yaw spins die out:
+        // roll RMS < 3e-12 deg, |yaw_end| < 1e-11 deg, |drift_y| <= 0.006 m; apex
+        // 0.569-0.581 m (the body rises less than in the trot), period 0.360-0.372 s.
+        GaitCase{"quadruped3d.toml", "bound", 80,
+                 {{"speed_x_mean_mps", 1.095, 1.14}, {"pitch_rms_deg", 8.9, 10.4}, {"pitch_max_abs_deg", 19, 23},
+                  {"apex_median_m", 0.555, 0.595}, {"hop_period_median_s", 0.35, 0.38}},
+                 {{"roll_rms_deg", 0.1}, {"yaw_end_deg", 0.1}, {"drift_y_m", 0.02}}},
+        // Trot 2D. Measured: 88-89 stances; 0.895-0.949 m/s; pitch RMS 0.408-0.424
+        // deg (level); planar by symmetry, nothing leaves the x-z plane; apex
+        // 0.591-0.594 m, period 0.336-0.340 s.
+        GaitCase{"quadruped2d.toml", "trot", 84,
+                 {{"speed_x_mean_mps", 0.87, 1.05}, {"pitch_rms_deg", 0.38, 0.45}, {"apex_median_m", 0.58, 0.60},
+                  {"hop_period_median_s", 0.33, 0.35}},
+                 {{"drift_y_m", 0}, {"roll_rms_deg", 0}}},
+        // Bound 2D. Seeds 1-80: no fall. Measured: 83-85 stances; 1.110-1.122 m/s;
+        // pitch RMS 9.47-9.80 deg, swinging to 20.2-21.9 deg, leaning back 4.0-5.1
+        // deg on average; apex 0.568-0.583 m, period 0.358-0.376 s.
+        GaitCase{"quadruped2d.toml", "bound", 80,
+                 {{"speed_x_mean_mps", 1.095, 1.14}, {"pitch_rms_deg", 9.0, 10.3}, {"pitch_max_abs_deg", 19, 23},
+                  {"pitch_mean_deg", -6.0, -3.1}, {"apex_median_m", 0.555, 0.60},
+                  {"hop_period_median_s", 0.345, 0.39}},
+                 {}}),
+    case_name);
 
 // The 5 ms design step: with the shipped files the 3D trot falls in every run
 // within 3.4 s; kDesignStep's k3 600, k4 200, k5 40 and 200 N flight-force cap
@@ -208,36 +205,20 @@ TEST(Quadruped, Pace3DHoldsForAMinuteInEveryPerturbedRun) {
 // 10.6-10.8); bound 3D 1.065-1.101, 10.5-10.9; trot 2D 0.886-0.935, 0.50-0.54;
 // bound 2D 1.083-1.101, 10.5-10.7; pairs alternate, 83-90 stances each. Bands:
 // the measured ranges widened by about their width.
-struct DesignStepCase {
-  const char* file;
-  const char* gait;
-  double speed_min, speed_max;          // m/s
-  double pitch_rms_min, pitch_rms_max;  // deg
-};
-
-void PrintTo(const DesignStepCase& c, std::ostream* out) { *out << c.file << " " << c.gait; }
-
-class DesignStep : public testing::TestWithParam<DesignStepCase> {};
-
-TEST_P(DesignStep, HoldsForAMinuteInEveryPerturbedRun) {
-  const DesignStepCase& c = GetParam();
-  const RobotSpec spec = test::shipped_robot(c.file, kDesignStep, c.gait);
-  const Ensemble e = run_ensemble(spec);
-  expect_acceptance(e, spec);
-  expect_pairs_alternate(e, 80);
-  EXPECT_ALL_IN(e, "speed_x_mean_mps", c.speed_min, c.speed_max);
-  EXPECT_ALL_IN(e, "pitch_rms_deg", c.pitch_rms_min, c.pitch_rms_max);
-}
-
-INSTANTIATE_TEST_SUITE_P(EveryGaitAt5ms, DesignStep,
-                         testing::Values(DesignStepCase{"quadruped3d.toml", "trot", 0.90, 1.08, 0.40, 0.75},
-                                         DesignStepCase{"quadruped3d.toml", "pace", 0.81, 1.09, 0.41, 0.71},
-                                         DesignStepCase{"quadruped3d.toml", "bound", 1.03, 1.14, 10.0, 11.4},
-                                         DesignStepCase{"quadruped2d.toml", "trot", 0.84, 0.98, 0.46, 0.59},
-                                         DesignStepCase{"quadruped2d.toml", "bound", 1.06, 1.12, 10.2, 10.9}),
-                         [](const auto& info) {
-                           return std::string(info.param.gait) + (info.param.file[9] == '3' ? "3D" : "2D");
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    At5ms, Gaits,
+    testing::Values(
+        GaitCase{"quadruped3d.toml", "trot", 80, {{"speed_x_mean_mps", 0.90, 1.08}, {"pitch_rms_deg", 0.40, 0.75}},
+                 {}, kDesignStep},
+        GaitCase{"quadruped3d.toml", "pace", 80, {{"speed_x_mean_mps", 0.81, 1.09}, {"pitch_rms_deg", 0.41, 0.71}},
+                 {}, kDesignStep},
+        GaitCase{"quadruped3d.toml", "bound", 80, {{"speed_x_mean_mps", 1.03, 1.14}, {"pitch_rms_deg", 10.0, 11.4}},
+                 {}, kDesignStep},
+        GaitCase{"quadruped2d.toml", "trot", 80, {{"speed_x_mean_mps", 0.84, 0.98}, {"pitch_rms_deg", 0.46, 0.59}},
+                 {}, kDesignStep},
+        GaitCase{"quadruped2d.toml", "bound", 80, {{"speed_x_mean_mps", 1.06, 1.12}, {"pitch_rms_deg", 10.2, 10.9}},
+                 {}, kDesignStep}),
+    case_name);
 
 TEST(Quadruped, PairsLandTheirTwoFeetTogether) {
   // Both legs of a pair servo to the same angle and length in flight, so they
