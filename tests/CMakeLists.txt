@@ -7,7 +7,7 @@ target_include_directories(hopsim_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_
 target_compile_definitions(hopsim_test_support INTERFACE
   HOPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   HOPSIM_BINARY_DIR="${CMAKE_BINARY_DIR}")
-target_link_libraries(hopsim_test_support INTERFACE hopsim_core GTest::gtest_main)
+target_link_libraries(hopsim_test_support INTERFACE hopsim_run GTest::gtest_main)
 
 # hopsim_add_test(NAME LABELS <labels...> SOURCES <files...> [TIMEOUT s])
 function(hopsim_add_test name)

@@ -1,7 +1,7 @@
 # What every robot executable shares: options, outputs, the run loop.
 add_library(hopsim_app STATIC robot_program.cpp)
 target_include_directories(hopsim_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hopsim_app PUBLIC hopsim_core hopsim_render CLI11::CLI11)
+target_link_libraries(hopsim_app PUBLIC hopsim_run hopsim_render CLI11::CLI11)
 
 add_executable(monopod monopod.cpp)
 target_link_libraries(monopod PRIVATE hopsim_app)
@@ -12,8 +12,5 @@ target_link_libraries(biped PRIVATE hopsim_app)
 add_executable(quadruped quadruped.cpp)
 target_link_libraries(quadruped PRIVATE hopsim_app)
 
-# Parameter studies: study files, worker processes, resumable CSV, tables and maps.
-add_library(hopsim_study STATIC ../study.cpp ../study_measures.cpp ../study_table.cpp ../study_runner.cpp)
-target_link_libraries(hopsim_study PUBLIC hopsim_core)
 add_executable(hopsweep hopsweep.cpp)
 target_link_libraries(hopsweep PRIVATE hopsim_study CLI11::CLI11)

@@ -9,7 +9,7 @@
 #include <optional>
 #include <string>
 
-#include "hopsim/errors.hpp"
+#include "hopsim/core/errors.hpp"
 
 namespace hopsim {
 

@@ -16,10 +16,10 @@
 #include <string>
 #include <vector>
 
-#include "hopsim/errors.hpp"
-#include "hopsim/study.hpp"
-#include "hopsim/study_measures.hpp"
-#include "hopsim/study_runner.hpp"
+#include "hopsim/core/errors.hpp"
+#include "hopsim/study/study.hpp"
+#include "hopsim/study/study_measures.hpp"
+#include "hopsim/study/study_runner.hpp"
 #include "command_line.hpp"
 
 namespace hopsim {

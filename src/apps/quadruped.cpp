@@ -1,6 +1,6 @@
 // quadruped: the four-legged hopper of thesis chapter 5, trotting, pacing or
 // bounding on two virtual legs, planar or 3D.
-#include "hopsim/gait.hpp"
+#include "hopsim/spec/gait.hpp"
 #include "robot_program.hpp"
 
 int main(int argc, char** argv) {

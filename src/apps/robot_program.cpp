@@ -15,15 +15,15 @@
 #include <sstream>
 #include <tuple>
 
-#include "hopsim/atomic_file.hpp"
-#include "hopsim/data_paths.hpp"
-#include "hopsim/errors.hpp"
-#include "hopsim/frame_recorder.hpp"
-#include "hopsim/robot_scene.hpp"
-#include "hopsim/robot_spec.hpp"
-#include "hopsim/run.hpp"
-#include "hopsim/summary.hpp"
-#include "hopsim/telemetry.hpp"
+#include "hopsim/io/atomic_file.hpp"
+#include "hopsim/io/data_paths.hpp"
+#include "hopsim/core/errors.hpp"
+#include "hopsim/render/frame_recorder.hpp"
+#include "hopsim/run/robot_scene.hpp"
+#include "hopsim/spec/robot_spec.hpp"
+#include "hopsim/run/run.hpp"
+#include "hopsim/run/summary.hpp"
+#include "hopsim/run/telemetry.hpp"
 
 namespace hopsim {
 

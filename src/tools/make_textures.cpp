@@ -13,8 +13,8 @@
 #include <numbers>
 #include <string>
 
-#include "hopsim/errors.hpp"
-#include "hopsim/png_image.hpp"
+#include "hopsim/core/errors.hpp"
+#include "hopsim/render/png_image.hpp"
 
 namespace {
 

@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "hopsim/model.hpp"
-#include "hopsim/simulation.hpp"
+#include "hopsim/model/model.hpp"
+#include "hopsim/run/simulation.hpp"
 #include "test_support.hpp"
 
 namespace {

@@ -6,9 +6,9 @@
 #include <filesystem>
 #include <string>
 
-#include "hopsim/png_image.hpp"
-#include "hopsim/renderer.hpp"
-#include "hopsim/robot_scene.hpp"
+#include "hopsim/render/png_image.hpp"
+#include "hopsim/render/renderer.hpp"
+#include "hopsim/run/robot_scene.hpp"
 #include "test_support.hpp"
 
 namespace hopsim {

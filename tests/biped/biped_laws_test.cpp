@@ -1,5 +1,5 @@
 // The active leg's slider laws of the biped (SPEC section 4), on hand-computed cases.
-#include "hopsim/raibert_laws.hpp"
+#include "hopsim/control/raibert_laws.hpp"
 
 #include <gtest/gtest.h>
 

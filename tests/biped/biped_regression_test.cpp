@@ -16,8 +16,8 @@
 #include <vector>
 
 #include "ensemble.hpp"
-#include "hopsim/run.hpp"
-#include "hopsim/telemetry.hpp"
+#include "hopsim/run/run.hpp"
+#include "hopsim/run/telemetry.hpp"
 #include "test_support.hpp"
 
 namespace hopsim {

@@ -1,5 +1,5 @@
 // The thesis 4.1 leg-state machine on synthetic phase sequences.
-#include "hopsim/leg_state_machine.hpp"
+#include "hopsim/control/leg_state_machine.hpp"
 
 #include <gtest/gtest.h>
 

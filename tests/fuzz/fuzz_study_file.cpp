@@ -3,8 +3,8 @@
 #include <cstdint>
 #include <string>
 
-#include "hopsim/errors.hpp"
-#include "hopsim/study.hpp"
+#include "hopsim/core/errors.hpp"
+#include "hopsim/study/study.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

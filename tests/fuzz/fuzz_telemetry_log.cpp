@@ -4,8 +4,8 @@
 #include <sstream>
 #include <string>
 
-#include "hopsim/errors.hpp"
-#include "hopsim/telemetry.hpp"
+#include "hopsim/core/errors.hpp"
+#include "hopsim/run/telemetry.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   std::istringstream in(std::string(reinterpret_cast<const char*>(data), size));

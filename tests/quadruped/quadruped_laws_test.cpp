@@ -6,11 +6,11 @@
 #include <memory>
 #include <set>
 
-#include "hopsim/controller.hpp"
-#include "hopsim/errors.hpp"
-#include "hopsim/gait.hpp"
-#include "hopsim/raibert_laws.hpp"
-#include "hopsim/virtual_leg.hpp"
+#include "hopsim/control/controller.hpp"
+#include "hopsim/core/errors.hpp"
+#include "hopsim/spec/gait.hpp"
+#include "hopsim/control/raibert_laws.hpp"
+#include "hopsim/control/virtual_leg.hpp"
 #include "test_support.hpp"
 
 namespace hopsim {

@@ -19,9 +19,9 @@
 #include <vector>
 
 #include "ensemble.hpp"
-#include "hopsim/gait.hpp"
-#include "hopsim/run.hpp"
-#include "hopsim/telemetry.hpp"
+#include "hopsim/spec/gait.hpp"
+#include "hopsim/run/run.hpp"
+#include "hopsim/run/telemetry.hpp"
 #include "test_support.hpp"
 
 namespace hopsim {

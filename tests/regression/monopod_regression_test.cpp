@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "ensemble.hpp"
-#include "hopsim/run.hpp"
+#include "hopsim/run/run.hpp"
 #include "test_support.hpp"
 
 namespace hopsim {

@@ -16,9 +16,9 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
-#include "hopsim/frame_writer.hpp"
-#include "hopsim/png_image.hpp"
-#include "hopsim/renderer.hpp"
+#include "hopsim/render/frame_writer.hpp"
+#include "hopsim/render/png_image.hpp"
+#include "hopsim/render/renderer.hpp"
 
 namespace {
 

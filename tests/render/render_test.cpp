@@ -19,12 +19,12 @@
 #include <string>
 #include <vector>
 
-#include "hopsim/errors.hpp"
-#include "hopsim/frame_recorder.hpp"
-#include "hopsim/frame_writer.hpp"
-#include "hopsim/offscreen_context.hpp"
-#include "hopsim/png_image.hpp"
-#include "hopsim/renderer.hpp"
+#include "hopsim/core/errors.hpp"
+#include "hopsim/render/frame_recorder.hpp"
+#include "hopsim/render/frame_writer.hpp"
+#include "hopsim/render/offscreen_context.hpp"
+#include "hopsim/render/png_image.hpp"
+#include "hopsim/render/renderer.hpp"
 
 namespace hopsim {
 namespace {

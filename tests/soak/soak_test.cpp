@@ -8,8 +8,8 @@
 #include <ostream>
 #include <string>
 
-#include "hopsim/run.hpp"
-#include "hopsim/thread_clock.hpp"
+#include "hopsim/run/run.hpp"
+#include "hopsim/io/thread_clock.hpp"
 #include "test_support.hpp"
 
 namespace hopsim {

@@ -6,10 +6,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include "hopsim/errors.hpp"
-#include "hopsim/study.hpp"
-#include "hopsim/study_measures.hpp"
-#include "hopsim/study_table.hpp"
+#include "hopsim/core/errors.hpp"
+#include "hopsim/study/study.hpp"
+#include "hopsim/study/study_measures.hpp"
+#include "hopsim/study/study_table.hpp"
 #include "study_test_support.hpp"
 
 namespace hopsim {

@@ -12,7 +12,7 @@
 #include <sstream>
 #include <string>
 
-#include "hopsim/study_table.hpp"
+#include "hopsim/study/study_table.hpp"
 #include "test_support.hpp"
 
 namespace hopsim::test {

@@ -18,8 +18,8 @@
 
 #include <cmath>
 
-#include "hopsim/study.hpp"
-#include "hopsim/study_runner.hpp"
+#include "hopsim/study/study.hpp"
+#include "hopsim/study/study_runner.hpp"
 #include "study_test_support.hpp"
 
 namespace hopsim {

@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "hopsim/run.hpp"
-#include "hopsim/telemetry.hpp"
+#include "hopsim/run/run.hpp"
+#include "hopsim/run/telemetry.hpp"
 
 namespace hopsim::test {
 

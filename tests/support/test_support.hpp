@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "hopsim/robot_spec.hpp"
+#include "hopsim/spec/robot_spec.hpp"
 
 namespace hopsim::test {
 

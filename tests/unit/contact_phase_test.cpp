@@ -1,4 +1,4 @@
-#include "hopsim/contact_phase.hpp"
+#include "hopsim/core/contact_phase.hpp"
 
 #include <gtest/gtest.h>
 

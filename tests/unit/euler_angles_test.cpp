@@ -1,4 +1,4 @@
-#include "hopsim/euler_angles.hpp"
+#include "hopsim/core/euler_angles.hpp"
 
 #include <gtest/gtest.h>
 #include <ode/ode.h>

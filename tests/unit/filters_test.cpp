@@ -1,4 +1,4 @@
-#include "hopsim/filters.hpp"
+#include "hopsim/core/filters.hpp"
 
 #include <gtest/gtest.h>
 

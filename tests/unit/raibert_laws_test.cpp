@@ -1,4 +1,4 @@
-#include "hopsim/raibert_laws.hpp"
+#include "hopsim/control/raibert_laws.hpp"
 
 #include <gtest/gtest.h>
 

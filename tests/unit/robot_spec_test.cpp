@@ -1,6 +1,6 @@
 // Each kind of bad robot file or --set gives one line naming the file, the
 // key and what is allowed.
-#include "hopsim/robot_spec.hpp"
+#include "hopsim/spec/robot_spec.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "hopsim/errors.hpp"
+#include "hopsim/core/errors.hpp"
 #include "test_support.hpp"
 
 namespace hopsim {

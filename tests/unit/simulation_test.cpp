@@ -1,4 +1,4 @@
-#include "hopsim/simulation.hpp"
+#include "hopsim/run/simulation.hpp"
 
 #include <gtest/gtest.h>
 
@@ -6,9 +6,9 @@
 #include <string>
 
 #include "ensemble.hpp"
-#include "hopsim/ode_runtime.hpp"
-#include "hopsim/run.hpp"
-#include "hopsim/telemetry.hpp"
+#include "hopsim/model/ode_runtime.hpp"
+#include "hopsim/run/run.hpp"
+#include "hopsim/run/telemetry.hpp"
 #include "test_support.hpp"
 
 namespace hopsim {

@@ -1,0 +1,26 @@
+// The planar biped's controller (thesis chapter 4, SPEC section 4): the
+// leg-state machine picks the active leg, which runs the one-legged laws
+// (foot placement with half its measured ground time, attitude servo and
+// thrust in stance, with the slider's lower stop raised to the medium limit);
+// the resting leg retracts and mirrors the active leg's angle.
+#pragma once
+
+#include "hopsim/control/controller.hpp"
+#include "hopsim/control/leg_state_machine.hpp"
+
+namespace hopsim {
+
+class BipedController final : public Controller {
+ public:
+  BipedController(const RobotSpec& spec, const MotionCommand& command);
+  Command update(const Estimate& estimate) override;
+  // stance_count_leg1, stance_count_leg2: stances of each leg, from the state machine.
+  SummaryCounts summary_counts() const override;
+
+ private:
+  const RobotSpec& spec_;
+  MotionCommand command_;
+  LegStateMachine legs_;
+};
+
+}  // namespace hopsim

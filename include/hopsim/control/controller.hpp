@@ -1,0 +1,41 @@
+// A controller turns the estimate and the motion command into a Command.
+// The laws it uses are pure; what a controller keeps between steps (a leg
+// state, say) is its own, per run.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "hopsim/spec/robot_spec.hpp"
+#include "hopsim/core/signals.hpp"
+
+namespace hopsim {
+
+// What the robot is asked to do: run at a velocity, or go to a point.
+struct MotionCommand {
+  enum class Mode { Velocity, Target };
+  Mode mode = Mode::Velocity;
+  std::array<double, 2> velocity{};  // m/s, (x, y), limited to the robot's max speed
+  std::array<double, 2> target{};    // m, (x, y) world position
+
+  // v_des per axis (SPEC section 2).
+  std::array<double, 2> desired_velocity(const Vec3& body_position, double max_speed) const;
+};
+
+// Extra named counts a controller adds to the run summary (e.g. stances per leg).
+using SummaryCounts = std::vector<std::pair<std::string, long>>;
+
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  virtual Command update(const Estimate& estimate) = 0;
+  virtual SummaryCounts summary_counts() const { return {}; }
+};
+
+// The controller for the spec's robot kind (and, for the quadruped, gait).
+std::unique_ptr<Controller> make_controller(const RobotSpec& spec, const MotionCommand& command,
+                                            const std::string& gait = "");
+
+}  // namespace hopsim

@@ -1,0 +1,56 @@
+// Raibert's hopping laws (thesis chapter 2) as pure functions: no ODE, no
+// state, so each is unit-tested on hand-computed cases.
+#pragma once
+
+#include <array>
+
+#include "hopsim/core/contact_phase.hpp"
+
+namespace hopsim {
+
+// A horizontal vector turned by angle (rad) about z; with -yaw it takes a
+// world velocity into the heading frame, where the hip axes point.
+std::array<double, 2> rotate_about_z(const std::array<double, 2>& v, double angle);
+
+// Desired velocity toward a target position, per axis:
+// v_des = clamp(P_des - p, -v_max, v_max).
+double desired_velocity_toward(double target_position, double position, double max_speed);
+
+// A commanded speed limited to +-v_max.
+double limit_speed(double commanded_speed, double max_speed);
+
+// Eq. 2.1: where the foot should land, relative to the hip, along one axis.
+// p_des = Tg*v/2 + k6*(v - v_des).
+double foot_placement(double ground_time, double velocity, double velocity_desired, double k6);
+
+// Eq. 2.2 as the reference codes it: theta_des = body_angle - asin(p_des/r),
+// with asin's angle clamped to [body_angle - max, body_angle + max] so the
+// target stays inside the hip's +-max stops.
+double touchdown_leg_angle(double foot_placement, double radius, double body_angle,
+                           double max_leg_angle);
+
+// Eq. 2.3: PD servo of the hip in flight, -k1*(theta - theta_des) - k2*omega.
+double leg_servo_torque(double leg_angle, double leg_angle_desired, double leg_rate, double k1,
+                        double k2);
+
+// Eq. 2.4: stance attitude torque, k3*angle + k4*rate + k5*v.
+double stance_attitude_torque(double body_angle, double body_rate, double velocity, double k3,
+                              double k4, double k5);
+
+// Eq. 2.5 as coded (SPEC section 3): ks*l_s in flight and while compressing,
+// ks*(l_s + offset) while the slider extends in stance.
+double monopod_thrust(Phase phase, double slider_position, double slider_velocity, double ks,
+                      double offset);
+
+// Biped/quadruped active leg (SPEC section 4). In flight: ks*(l_s + max)
+// holds the leg out while the body falls (v_z < 0); while it rises, the
+// retraction force keeps the foot up.
+double active_flight_slider_force(double body_vertical_velocity, double slider_position, double ks,
+                                  double max_position, double retraction_force);
+
+// In stance: ks*(l_s + max), plus the extension force while the slider
+// extends (filtered velocity >= 0, as the monopod's thrust).
+double active_stance_slider_force(double slider_position, double slider_velocity, double ks,
+                                  double max_position, double extension_force);
+
+}  // namespace hopsim

@@ -1,0 +1,74 @@
+// The plain structs that flow through one step (ARCHITECTURE: one step, as
+// data): what the model senses, what the estimator infers, what the
+// controller commands. Fixed-size, so a step allocates nothing.
+#pragma once
+
+#include <array>
+
+#include "hopsim/core/contact_phase.hpp"
+#include "hopsim/core/euler_angles.hpp"
+#include "hopsim/core/geometry.hpp"
+
+namespace hopsim {
+
+inline constexpr int kMaxLegs = 4;
+
+// Hip axes: index 0 is the rotation about y (the 2D hinge, universal axis 1),
+// index 1 about x (universal axis 2; always 0 in 2D).
+inline constexpr int kAxisY = 0;
+inline constexpr int kAxisX = 1;
+using AxisPair = std::array<double, 2>;
+
+struct LegSensors {
+  AxisPair hip_angle{};        // rad, leg relative to body
+  double slider_position = 0;  // m, positive = longer leg
+  bool foot_contact = false;   // slider has a contact point with the ground this step
+};
+
+struct Sensors {
+  double time = 0;                        // s
+  Vec3 body_position{};                   // m
+  std::array<double, 12> body_rotation{}; // ODE dMatrix3, row-major 3x4
+  bool body_contact = false;              // the body box touches the ground
+  int leg_count = 0;
+  std::array<LegSensors, kMaxLegs> legs{};
+};
+
+struct LegEstimate {
+  AxisPair hip_angle{};         // rad
+  AxisPair hip_rate{};          // rad/s, filtered derivative
+  double slider_position = 0;   // m
+  double slider_velocity = 0;   // m/s, filtered derivative
+  bool raw_contact = false;
+  double contact_filtered = 0;  // 0..1, low-passed contact bit
+  Phase phase = Phase::Sky;     // from the filtered bit
+  PhaseEdge edge;               // this step's phase change
+  double ground_time = 0;       // s, Tg: length of this foot's last stance
+};
+
+struct Estimate {
+  double time = 0;          // s
+  Vec3 position{};          // m, body centre
+  Vec3 velocity{};          // m/s, filtered derivative of position
+  Vec3 acceleration{};      // m/s^2, filtered derivative of velocity
+  EulerAngles angles;       // rad; yaw unwrapped
+  Vec3 angle_rates{};       // rad/s: roll, pitch, yaw rates (filtered derivatives)
+  int leg_count = 0;
+  std::array<LegEstimate, kMaxLegs> legs{};
+};
+
+struct LegCommand {
+  AxisPair hip_torque{};         // N m, added at the hip (leg relative to body)
+  AxisPair hip_angle_desired{};  // rad, the flight servo's target (telemetry)
+  double slider_force = 0;       // N, positive lengthens the leg
+  double slider_lower_stop = 0;  // m, the slider joint's lower stop this step
+};
+
+struct Command {
+  std::array<LegCommand, kMaxLegs> legs{};
+  std::array<double, 2> velocity_desired{};  // m/s, (x, y)
+  std::array<double, 2> foot_placement{};    // m, desired contact position p_des (x, y)
+  int leg_state = 0;                         // biped/quadruped state 1..4; 0 for the monopod
+};
+
+}  // namespace hopsim

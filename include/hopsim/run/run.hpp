@@ -1,0 +1,36 @@
+// One complete run, from a spec and a command to its summary: what the robot
+// executables and hopsweep share.
+#pragma once
+
+#include <csignal>
+#include <cstdint>
+#include <string>
+
+#include "hopsim/run/simulation.hpp"
+#include "hopsim/run/summary.hpp"
+
+namespace hopsim {
+
+struct RunRequest {
+  MotionCommand command;
+  InitialConditions initial;
+  std::string gait;         // quadruped only; empty otherwise
+  double duration_s = 10;   // planned; statistics cover its second half
+};
+
+struct RunOutcome {
+  Summary summary;
+  bool interrupted = false;  // a stop signal ended it early; summary is partial
+  double simulated_s = 0;
+};
+
+// Steps until the duration, a fall, or *stop becomes non-zero. The extra
+// observer (telemetry, frames) sees every step after the statistics do.
+RunOutcome run_simulation(const RobotSpec& spec, const RunRequest& request, StepObserver* extra = nullptr,
+                          const volatile std::sig_atomic_t* stop = nullptr);
+
+// Small seeded random spin of the resting start: uniform in +-amplitude
+// (rad/s) about y only for planar robots, about all three axes in 3D.
+InitialConditions perturbed_start(int dim, std::uint64_t seed, double amplitude);
+
+}  // namespace hopsim

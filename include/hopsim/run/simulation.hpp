@@ -1,0 +1,64 @@
+// One run: model, estimator, controller, fall detection and clock. A
+// per-run object with no shared state, so runs in one process never interfere.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "hopsim/control/controller.hpp"
+#include "hopsim/estimate/estimator.hpp"
+#include "hopsim/model/model.hpp"
+#include "hopsim/spec/robot_spec.hpp"
+
+namespace hopsim {
+
+struct FallInfo {
+  bool fell = false;
+  double time = 0;     // s
+  std::string reason;  // what ended the run, in words
+};
+
+class Simulation;
+
+// Sees each step's state at time t: sensed, estimated and commanded, poses at t.
+class StepObserver {
+ public:
+  virtual ~StepObserver() = default;
+  virtual void on_step(const Simulation& sim) = 0;
+};
+
+class Simulation {
+ public:
+  // gait: the quadruped's (trot, pace, bound); empty for the other robots.
+  Simulation(const RobotSpec& spec, const MotionCommand& command, const InitialConditions& initial = {},
+             const std::string& gait = "");
+
+  // Senses at t, controls, shows the observer the state at t, then integrates
+  // to t + step. Returns false (and integrates nothing) once the robot has fallen.
+  bool step(StepObserver* observer = nullptr);
+
+  double time() const { return static_cast<double>(steps_) * spec_.sim.step; }  // s
+  long steps() const { return steps_; }
+  const RobotSpec& spec() const { return spec_; }
+  const Sensors& sensors() const { return sensors_; }
+  const Estimate& estimate() const { return estimator_.estimate(); }
+  const Command& command() const { return command_; }
+  BodyPoses poses() const { return model_.poses(); }
+  const FallInfo& fall() const { return fall_; }
+  const Controller& controller() const { return *controller_; }
+  HopperModel& model() { return model_; }
+
+ private:
+  void check_fall(const Estimate& e);
+
+  RobotSpec spec_;
+  HopperModel model_;
+  Estimator estimator_;
+  std::unique_ptr<Controller> controller_;
+  Sensors sensors_;
+  Command command_;
+  FallInfo fall_;
+  long steps_ = 0;
+};
+
+}  // namespace hopsim

@@ -1,0 +1,132 @@
+// Everything a robot file says, validated and constant for a run.
+#pragma once
+
+#include <array>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "hopsim/core/geometry.hpp"
+
+namespace hopsim {
+
+using Vec2 = std::array<double, 2>;
+
+enum class RobotKind { Monopod, Biped, Quadruped };
+
+struct BodySpec {
+  Vec3 size{};      // m, box side lengths
+  double mass = 0;  // kg
+  Vec3 position{};  // m, initial centre
+  Vec3 color{};     // rgb 0..1
+};
+
+struct LegSpec {
+  double length = 0;           // m, capsule cylinder length (caps excluded)
+  double radius = 0;           // m
+  double mass = 0;             // kg, each leg
+  double angle_limit_deg = 0;  // deg, hip stops at +-this on every axis
+  Vec3 color{};
+};
+
+struct SliderSpec {
+  double length = 0;      // m, capsule cylinder length
+  double radius = 0;      // m
+  double mass = 0;        // kg, each slider
+  double offset = 0;      // m, slider centre below the hip at creation; the joint's zero
+  double lower_stop = 0;  // m, joint position (positive = longer leg)
+  double middle_stop = 0; // m, biped/quadruped: lower stop while the active leg stands
+  double upper_stop = 0;  // m
+  Vec3 color{};
+};
+
+struct ControllerSpec {
+  double ks = 0;             // N/m, thrust "spring" constant (eq. 2.5)
+  double k1 = 0, k2 = 0;     // N m/rad, N m s/rad: flight leg servo (eq. 2.3)
+  double k3 = 0, k4 = 0;     // N m/rad, N m s/rad: stance attitude (eq. 2.4)
+  double k5 = 0;             // N s: stance speed term (eq. 2.4)
+  double k6 = 0;             // s: foot placement speed correction (eq. 2.1)
+  double max_speed = 0;      // m/s, |v_des| limit
+  double ground_time = 0;    // s, initial stance-time estimate Tg0
+  double thrust_offset = 0;  // m, added to l_s in the extension thrust (SPEC 3)
+  double extension_force = 0;  // N, biped/quadruped: extra push while extending
+  double retraction_force = 0; // N, biped/quadruped: slider force that lifts a leg (negative)
+  double flight_force_limit = 0;  // N, quadruped: cap on a flying leg's extension force
+  double kx5 = 0;            // N s, quadruped 3D: stance speed term about x (eq. 5.15's k_x5)
+  double yaw_kp = 0;         // N m/rad, quadruped: stance yaw servo stiffness
+  double yaw_kd = 0;         // N m s/rad, quadruped: stance yaw servo damping
+  double pitch_torque_limit = 0;  // N m, quadruped: stance attitude torque about y saturates here (inf: none)
+};
+
+struct EstimatorSpec {
+  double velocity_cutoff_hz = 0;  // Hz, differentiating filter corner (w = 2*pi*f)
+  double contact_cutoff_hz = 0;   // Hz, contact-flag low-pass corner
+  double contact_threshold = 0;   // filtered flag at or above: GROUND
+};
+
+struct WorldSpec {
+  double gravity = 0;  // m/s^2, along z (negative: down)
+  double erp = 0;      // ODE world ERP
+  double cfm = 0;      // ODE world CFM (also the joint stops' CFM)
+};
+
+struct ContactSpec {
+  double friction = 0;       // Coulomb mu; inf for infinite friction
+  double bounce = 0;         // restitution 0..1
+  double soft_cfm = 0;       // contact CFM; 0 leaves contacts hard
+  double surface_layer = 0;  // m, penetration allowed before correction
+  int max_points = 0;        // contact points per geom pair
+};
+
+struct SimSpec {
+  double step = 0;  // s, dWorldStep size
+};
+
+struct RenderSpec {
+  Vec3 camera_offset{};  // m, following camera position relative to the body
+  Vec3 camera_hpr{};     // deg, heading/pitch/roll (drawstuff convention)
+};
+
+struct RobotSpec {
+  std::string source;  // file it came from (for messages)
+  std::string name;    // robot.name
+  RobotKind kind = RobotKind::Monopod;
+  int dim = 2;                   // 2: hinge hips about y; 3: universal hips
+  std::string gait;              // quadruped: the gait whose [gait.<name>.*] values apply; else empty
+  std::vector<Vec2> hips;        // m, (x, y) of each hip relative to the body centre
+  BodySpec body;
+  LegSpec leg;
+  SliderSpec slider;
+  ControllerSpec controller;
+  EstimatorSpec estimator;
+  WorldSpec world;
+  ContactSpec contact;
+  SimSpec sim;
+  RenderSpec render;
+
+  int leg_count() const { return static_cast<int>(hips.size()); }
+  // r of eq. 2.2: leg length plus the slider's maximum position.
+  double placement_radius() const { return leg.length + slider.upper_stop; }
+};
+
+// A "--set KEY=VALUE" override, VALUE in TOML syntax (numbers, arrays, strings).
+struct Override {
+  std::string key;
+  std::string value;
+};
+Override parse_override(const std::string& key_equals_value);  // throws InputError
+
+// Loads, applies the gait's [gait.<name>.*] values and the overrides,
+// validates. A quadruped's gait defaults to the first of gait_names() (trot);
+// other kinds take none. Throws InputError with one line naming the file (or the --set),
+// the key and what is allowed.
+RobotSpec load_robot_spec(const std::string& path, const std::vector<Override>& overrides = {},
+                          const std::string& gait = {});
+RobotSpec parse_robot_spec(const std::string& toml_text, const std::string& source_name,
+                           const std::vector<Override>& overrides = {}, const std::string& gait = {});
+
+// Every dotted key a robot file of this kind holds, in schema order.
+std::vector<std::string> robot_keys(RobotKind kind);
+const char* to_string(RobotKind kind);
+
+}  // namespace hopsim

@@ -1,0 +1,58 @@
+#include "hopsim/control/monopod_controller.hpp"
+
+#include <numbers>
+
+#include "hopsim/control/raibert_laws.hpp"
+
+namespace hopsim {
+
+MonopodController::MonopodController(const RobotSpec& spec, const MotionCommand& command)
+    : spec_(spec), command_(command) {}
+
+Command MonopodController::update(const Estimate& e) {
+  const ControllerSpec& gains = spec_.controller;
+  const LegEstimate& leg = e.legs[0];
+  Command command;
+  command.velocity_desired = command_.desired_velocity(e.position, gains.max_speed);
+
+  // In 3D the laws run in the heading frame, where the hip axes point: the
+  // monopod cannot servo yaw, and world-frame placement on a yawed body
+  // feeds the yaw back until it falls (every 3D run within 200 s).
+  const double yaw = spec_.dim == 3 ? e.angles.yaw : 0.0;
+  const std::array<double, 2> v = rotate_about_z({e.velocity[0], e.velocity[1]}, -yaw);
+  const std::array<double, 2> v_des = rotate_about_z(command.velocity_desired, -yaw);
+
+  // Per hip axis: the body angle it balances, and the velocity it controls.
+  // About x the reference's convention uses roll and -v_y, and so -v_y_des
+  // (it forgot that negation, and went -y when told +y).
+  struct Axis {
+    double body_angle, body_rate, velocity, velocity_desired;
+  };
+  const std::array<Axis, 2> axes = {{
+      {e.angles.pitch, e.angle_rates[1], v[0], v_des[0]},
+      {e.angles.roll, e.angle_rates[0], -v[1], -v_des[1]},
+  }};
+  const double max_angle = spec_.leg.angle_limit_deg * std::numbers::pi / 180;
+  LegCommand& out = command.legs[0];
+  const int axis_count = spec_.dim == 3 ? 2 : 1;
+  for (int i = 0; i < axis_count; ++i) {
+    const Axis& a = axes[i];
+    if (leg.phase == Phase::Sky) {
+      double p = foot_placement(leg.ground_time, a.velocity, a.velocity_desired, gains.k6);
+      double target = touchdown_leg_angle(p, spec_.placement_radius(), a.body_angle, max_angle);
+      out.hip_angle_desired[i] = target;
+      out.hip_torque[i] = leg_servo_torque(leg.hip_angle[i], target, leg.hip_rate[i], gains.k1, gains.k2);
+      command.foot_placement[i] = i == kAxisY ? p : -p;
+    } else {
+      out.hip_angle_desired[i] = leg.hip_angle[i];
+      out.hip_torque[i] =
+          stance_attitude_torque(a.body_angle, a.body_rate, a.velocity, gains.k3, gains.k4, gains.k5);
+    }
+  }
+  out.slider_force = monopod_thrust(leg.phase, leg.slider_position, leg.slider_velocity, gains.ks,
+                                    gains.thrust_offset);
+  out.slider_lower_stop = spec_.slider.lower_stop;
+  return command;
+}
+
+}  // namespace hopsim

@@ -1,0 +1,2 @@
+# The step's data and its building blocks: geometry, Euler angles, filters, contact phases.
+hopsim_library(hopsim_core SOURCES euler_angles.cpp filters.cpp contact_phase.cpp)

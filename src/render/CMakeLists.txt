@@ -1,0 +1,3 @@
+# Scene -> pixels -> PNG/MP4, off-screen through OSMesa. Knows nothing of ODE.
+hopsim_library(hopsim_render SOURCES offscreen_context.cpp renderer.cpp png_image.cpp frame_writer.cpp frame_recorder.cpp
+  LINK hopsim_io PkgConfig::OSMESA PNG::PNG ZLIB::ZLIB Threads::Threads)

@@ -1,0 +1,71 @@
+#include "hopsim/run/run.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <random>
+
+#include "hopsim/run/run_statistics.hpp"
+
+namespace hopsim {
+
+namespace {
+
+class Fanout final : public StepObserver {
+ public:
+  Fanout(StepObserver& first, StepObserver* second) : first_(first), second_(second) {}
+  void on_step(const Simulation& sim) override {
+    first_.on_step(sim);
+    if (second_) second_->on_step(sim);
+  }
+
+ private:
+  StepObserver& first_;
+  StepObserver* second_;
+};
+
+// Uniform in [-1, 1) from 53 random bits: the same on every platform.
+double symmetric_unit(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53 * 2 - 1; }
+
+}  // namespace
+
+RunOutcome run_simulation(const RobotSpec& spec, const RunRequest& request, StepObserver* extra,
+                          const volatile std::sig_atomic_t* stop) {
+  Simulation sim(spec, request.command, request.initial, request.gait);
+  RunStatistics statistics(request.duration_s / 2, spec.leg_count());
+  Fanout observers(statistics, extra);
+  const long total_steps = std::lround(request.duration_s / spec.sim.step);
+  RunOutcome outcome;
+  const auto start = std::chrono::steady_clock::now();
+  while (sim.steps() < total_steps) {
+    if (stop && *stop) {
+      outcome.interrupted = true;
+      break;
+    }
+    if (!sim.step(&observers)) break;
+  }
+  RunReport report;
+  report.spec = &spec;
+  if (!request.gait.empty()) report.gait = request.gait;
+  report.duration_s = request.duration_s;
+  report.steps = sim.steps();
+  report.fall = sim.fall();
+  report.metrics = statistics.metrics();
+  report.controller_counts = sim.controller().summary_counts();
+  report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  outcome.summary = make_summary(report);
+  outcome.simulated_s = sim.time();
+  return outcome;
+}
+
+InitialConditions perturbed_start(int dim, std::uint64_t seed, double amplitude) {
+  InitialConditions initial;
+  std::mt19937_64 rng(seed);
+  if (dim == 2) {
+    initial.body_angular_velocity[1] = amplitude * symmetric_unit(rng);
+  } else {
+    for (double& w : initial.body_angular_velocity) w = amplitude * symmetric_unit(rng);
+  }
+  return initial;
+}
+
+}  // namespace hopsim

@@ -1,0 +1,68 @@
+#include "hopsim/run/simulation.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+namespace hopsim {
+
+namespace {
+constexpr double kFallAngle = 45 * std::numbers::pi / 180;
+// ODE flings some fallen robots upward at tens of m/s; nothing hopping goes near these.
+constexpr double kMaxSpeed = 30;   // m/s
+constexpr double kMaxHeight = 20;  // m
+
+bool finite(const Vec3& v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
+}  // namespace
+
+Simulation::Simulation(const RobotSpec& spec, const MotionCommand& command, const InitialConditions& initial,
+                       const std::string& gait)
+    : spec_(spec),
+      model_(spec_, initial),
+      estimator_(spec_),
+      controller_(make_controller(spec_, command, gait)) {}
+
+bool Simulation::step(StepObserver* observer) {
+  if (fall_.fell) return false;
+  const double t = time();
+  model_.collide();
+  sensors_ = model_.read_sensors(t);
+  const Estimate& e = estimator_.update(sensors_);
+  check_fall(e);
+  command_ = fall_.fell ? Command{} : controller_->update(e);
+  if (observer) observer->on_step(*this);
+  if (fall_.fell) {
+    dJointGroupEmpty(model_.contact_group());
+    return false;
+  }
+  model_.apply(command_);
+  model_.step();
+  ++steps_;
+  return true;
+}
+
+void Simulation::check_fall(const Estimate& e) {
+  auto fell = [&](std::string reason) {
+    fall_ = {true, e.time, std::move(reason)};
+  };
+  const Vec3 true_velocity = model_.body_linear_velocity();
+  if (!finite(e.position) || !finite(true_velocity) || !std::isfinite(e.angles.roll) ||
+      !std::isfinite(e.angles.pitch) || !std::isfinite(e.angles.yaw)) {
+    fell("non-finite state");
+  } else if (sensors_.body_contact) {
+    fell("body touched the ground");
+  } else if (std::abs(e.angles.pitch) > kFallAngle) {
+    fell("|pitch| above 45 deg");
+  } else if (std::abs(e.angles.roll) > kFallAngle) {
+    fell("|roll| above 45 deg");
+  } else if (true_velocity[0] * true_velocity[0] + true_velocity[1] * true_velocity[1] +
+                     true_velocity[2] * true_velocity[2] >
+                 kMaxSpeed * kMaxSpeed ||
+             e.position[2] > kMaxHeight) {
+    std::ostringstream reason;
+    reason << "left the sane envelope (speed > " << kMaxSpeed << " m/s or height > " << kMaxHeight << " m)";
+    fell(reason.str());
+  }
+}
+
+}  // namespace hopsim

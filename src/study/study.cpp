@@ -1,0 +1,417 @@
+#include "hopsim/study/study.hpp"
+
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "hopsim/io/data_paths.hpp"
+#include "hopsim/core/errors.hpp"
+#include "hopsim/spec/gait.hpp"
+#include "hopsim/study/study_measures.hpp"
+
+namespace hopsim {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kMaxPerturbRuns = 100000;
+constexpr size_t kMaxCases = 1000000;
+
+std::string shortest(double v) {
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  char buffer[32];
+  auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
+  return std::string(buffer, result.ptr);
+}
+
+std::string join(const std::vector<std::string>& items, const char* separator = ", ") {
+  std::string out;
+  for (const auto& item : items) out += (out.empty() ? "" : separator) + item;
+  return out;
+}
+
+// Everything wrong with a study file is reported as "FILE: WHERE: PROBLEM".
+struct StudyErrors {
+  std::string file;
+  [[noreturn]] void fail(const std::string& where, const std::string& problem) const {
+    throw InputError(file + ": " + where + ": " + problem);
+  }
+};
+
+// A TOML value as the text an Override carries (what --set would be given).
+std::string toml_text(const toml::node& node, const std::string& where, const StudyErrors& errors) {
+  if (auto v = node.as_integer()) return std::to_string(v->get());
+  if (auto v = node.as_floating_point()) {
+    if (std::isnan(v->get())) errors.fail(where, "nan is not a value a study can run");
+    return shortest(v->get());
+  }
+  if (auto v = node.as_boolean()) return v->get() ? "true" : "false";
+  if (auto v = node.as_string()) {
+    std::string out = "\"";
+    for (char c : v->get()) {
+      if (c == '"' || c == '\\') out += '\\';
+      out += c;
+    }
+    return out + "\"";
+  }
+  if (auto v = node.as_array()) {
+    std::vector<std::string> items;
+    for (const auto& item : *v) items.push_back(toml_text(item, where, errors));
+    return "[" + join(items) + "]";
+  }
+  errors.fail(where, "expected a number, boolean, string or array");
+}
+
+// Dotted keys of every leaf below table (sub-tables flattened: slider.mass = 1.4).
+void flatten(const toml::table& table, const std::string& prefix,
+             std::vector<std::pair<std::string, const toml::node*>>& out, bool keep_ranges) {
+  for (const auto& [name, node] : table) {
+    std::string key = prefix.empty() ? std::string(name.str()) : prefix + "." + std::string(name.str());
+    const toml::table* sub = node.as_table();
+    if (sub && !(keep_ranges && sub->contains("from")))
+      flatten(*sub, key, out, keep_ranges);
+    else
+      out.emplace_back(key, &node);
+  }
+}
+
+void check_keys(const toml::table& table, const std::string& section, const std::vector<std::string>& allowed,
+                const StudyErrors& errors) {
+  for (const auto& [name, node] : table) {
+    std::string key(name.str());
+    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
+      errors.fail(section.empty() ? key : section + "." + key, "unknown key (allowed: " + join(allowed) + ")");
+  }
+}
+
+double number_at(const toml::table& table, const std::string& key, const std::string& where, double fallback,
+                 double min, double max, const StudyErrors& errors) {
+  const toml::node* node = table.get(key);
+  if (!node) return fallback;
+  std::optional<double> v = node->value<double>();
+  if (!v || !std::isfinite(*v) || *v < min || *v > max)
+    errors.fail(where, "expected a number in [" + shortest(min) + ", " + shortest(max) + "]");
+  return *v;
+}
+
+std::string string_at(const toml::table& table, const std::string& key, const std::string& where,
+                      const StudyErrors& errors) {
+  const toml::node* node = table.get(key);
+  if (!node) return "";
+  if (!node->is_string()) errors.fail(where, "expected a string in \"quotes\"");
+  return std::string(node->as_string()->get());
+}
+
+// A grid axis: a non-empty list of values, or { from, to, step }.
+std::vector<std::string> axis_values(const std::string& key, const toml::node& node, const StudyErrors& errors) {
+  const std::string where = "grid." + key;
+  std::vector<std::string> values;
+  if (const toml::array* list = node.as_array()) {
+    for (const auto& item : *list) values.push_back(toml_text(item, where, errors));
+  } else if (const toml::table* range = node.as_table()) {
+    check_keys(*range, where, {"from", "to", "step"}, errors);
+    for (const char* part : {"from", "to", "step"})
+      if (!range->contains(part))
+        errors.fail(where, std::string("a range needs from, to and step; ") + part + " is missing");
+    double from = number_at(*range, "from", where + ".from", 0, -1e300, 1e300, errors);
+    double to = number_at(*range, "to", where + ".to", 0, -1e300, 1e300, errors);
+    double step = number_at(*range, "step", where + ".step", 0, 0, 1e300, errors);
+    if (step <= 0) errors.fail(where + ".step", "must be > 0");
+    if (to < from) errors.fail(where, "to (" + shortest(to) + ") must be >= from (" + shortest(from) + ")");
+    double count = std::floor((to - from) / step + 1e-9) + 1;
+    if (count > static_cast<double>(kMaxCases)) errors.fail(where, "more than 1000000 values");
+    // Each value from its index, so no rounding accumulates along the axis,
+    // then to 12 digits: from 0.1 step 0.1 gives 0.3, not 0.30000000000000004.
+    for (long i = 0; i < static_cast<long>(count); ++i) {
+      char rounded[32];
+      std::snprintf(rounded, sizeof rounded, "%.12g", from + static_cast<double>(i) * step);
+      values.push_back(shortest(std::strtod(rounded, nullptr)));
+    }
+  } else {
+    errors.fail(where, "expected a list of values [a, b, ...] or a range { from = A, to = B, step = S }");
+  }
+  if (values.empty()) errors.fail(where, "empty axis: give at least one value");
+  return values;
+}
+
+std::string read_text(const std::string& path, const char* what) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open " + what + " (" + std::string(std::strerror(errno)) + ")");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw InputError(path + ": cannot read " + what);
+  return text.str();
+}
+
+// The value of a dotted key in a robot file, as TOML text.
+// The value a run uses when no case sets it: the gait's section wins.
+std::string robot_file_value(const toml::table& robot, const std::string& key, const std::string& gait) {
+  const toml::node* node = gait.empty() ? nullptr : robot.at_path("gait." + gait + "." + key).node();
+  if (!node) node = robot.at_path(key).node();
+  StudyErrors none{"robot file"};
+  return node ? toml_text(*node, key, none) : "";
+}
+
+bool printable_id(const std::string& id) {
+  return !id.empty() && id.size() <= 200 && std::all_of(id.begin(), id.end(), [](char c) {
+    return c >= 0x20 && c != '"' && c != ',' && c != '|' && c != 0x7f;
+  });
+}
+
+}  // namespace
+
+std::string default_robot_file(const std::string& program, int dim) {
+  if (program == "biped") return "biped.toml";
+  return program + std::to_string(dim) + "d.toml";
+}
+
+Study parse_study(const std::string& toml_text_in, const std::string& source_name, const std::string& base_directory) {
+  const StudyErrors errors{source_name};
+  toml::table root;
+  try {
+    root = toml::parse(toml_text_in, source_name);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream out;
+    out << source_name << ":" << e.source().begin.line << ":" << e.source().begin.column
+        << ": syntax error: " << e.description();
+    throw InputError(out.str());
+  }
+  check_keys(root, "", {"study", "base", "case", "grid", "conditions"}, errors);
+
+  Study study;
+  study.source = source_name;
+  study.name = fs::path(source_name).stem().string();
+  study.limits = default_stability_limits();
+
+  // [study]: what runs.
+  const toml::table* settings = root["study"].as_table();
+  if (!settings)
+    errors.fail("study",
+                "missing section [study] (program, dim, gait, duration_s, robot, perturb, perturb_amplitude, title)");
+  check_keys(*settings, "study",
+             {"title", "program", "dim", "gait", "duration_s", "robot", "perturb", "perturb_amplitude"}, errors);
+  study.title = string_at(*settings, "title", "study.title", errors);
+  study.program = string_at(*settings, "program", "study.program", errors);
+  if (study.program != "monopod" && study.program != "biped" && study.program != "quadruped")
+    errors.fail("study.program",
+                "expected one of \"monopod\", \"biped\", \"quadruped\", got \"" + study.program + "\"");
+  const toml::node* dim = settings->get("dim");
+  if (dim && !dim->is_integer()) errors.fail("study.dim", "expected 2 or 3");
+  study.dim = dim ? static_cast<int>(dim->as_integer()->get()) : 2;
+  const bool dim_ok = study.program == "biped" ? study.dim == 2 : (study.dim == 2 || study.dim == 3);
+  if (!dim_ok)
+    errors.fail("study.dim", study.program == "biped" ? "the biped is planar: must be 2" : "expected 2 or 3");
+  study.gait = string_at(*settings, "gait", "study.gait", errors);
+  if (study.program == "quadruped") {
+    if (study.gait.empty()) study.gait = gait_names().front();
+    try {
+      gait_named(study.gait);
+    } catch (const InputError& e) {
+      errors.fail("study.gait", e.what());
+    }
+  } else if (!study.gait.empty()) {
+    errors.fail("study.gait", "only the quadruped has gaits; remove it for the " + study.program);
+  }
+  study.duration_s = number_at(*settings, "duration_s", "study.duration_s", 10, 1e-9, 1e6, errors);
+  study.perturb_runs =
+      static_cast<int>(number_at(*settings, "perturb", "study.perturb", 0, 0, kMaxPerturbRuns, errors));
+  if (settings->get("perturb") && !settings->get("perturb")->is_integer())
+    errors.fail("study.perturb", "expected a whole number of runs per case (0 = one unperturbed run)");
+  study.perturb_amplitude = number_at(*settings, "perturb_amplitude", "study.perturb_amplitude", 0.01, 0, 10, errors);
+  const std::string robot = string_at(*settings, "robot", "study.robot", errors);
+  study.robot_path = robot.empty() ? robot_file_path(default_robot_file(study.program, study.dim))
+                                   : (fs::path(base_directory) / robot).lexically_normal().string();
+  try {
+    study.robot_text = read_text(study.robot_path, "robot file");
+  } catch (const InputError& e) {
+    errors.fail("study.robot", e.what());
+  }
+
+  // [conditions]: thresholds of the stability conditions.
+  if (const toml::node* node = root.get("conditions")) {
+    const toml::table* c = node->as_table();
+    if (!c) errors.fail("conditions", "expected a section [conditions]");
+    check_keys(*c, "conditions",
+               {"pitch_mean_max_deg", "pitch_rms_max_deg", "clearance_min_fraction", "clearance_max_fraction",
+                "placement_error_max_fraction"},
+               errors);
+    StabilityLimits& l = study.limits;
+    l.pitch_mean_max_deg =
+        number_at(*c, "pitch_mean_max_deg", "conditions.pitch_mean_max_deg", l.pitch_mean_max_deg, 0, 90, errors);
+    l.pitch_rms_max_deg =
+        number_at(*c, "pitch_rms_max_deg", "conditions.pitch_rms_max_deg", l.pitch_rms_max_deg, 0, 90, errors);
+    l.clearance_min_fraction = number_at(*c, "clearance_min_fraction", "conditions.clearance_min_fraction",
+                                         l.clearance_min_fraction, -1, 10, errors);
+    l.clearance_max_fraction = number_at(*c, "clearance_max_fraction", "conditions.clearance_max_fraction",
+                                         l.clearance_max_fraction, 0, 100, errors);
+    l.placement_error_max_fraction =
+        number_at(*c, "placement_error_max_fraction", "conditions.placement_error_max_fraction",
+                  l.placement_error_max_fraction, 0, 1, errors);
+  }
+
+  // [base]: overrides every case starts from.
+  std::vector<Override> base;
+  if (const toml::node* node = root.get("base")) {
+    if (!node->is_table()) errors.fail("base", "expected a section [base] of robot-file keys");
+    std::vector<std::pair<std::string, const toml::node*>> leaves;
+    flatten(*node->as_table(), "", leaves, false);
+    for (const auto& [key, value] : leaves) base.push_back({key, toml_text(*value, "base." + key, errors)});
+  }
+  auto with_base = [&](const std::vector<Override>& own) {
+    std::vector<Override> merged = base;
+    for (const auto& o : own) {
+      auto same = std::find_if(merged.begin(), merged.end(), [&](const Override& m) { return m.key == o.key; });
+      if (same != merged.end())
+        same->value = o.value;
+      else
+        merged.push_back(o);
+    }
+    return merged;
+  };
+
+  // [[case]] or [grid]: what varies.
+  const toml::node* case_node = root.get("case");
+  const toml::node* grid_node = root.get("grid");
+  if (case_node && grid_node) errors.fail("case", "give either [[case]] entries or a [grid], not both");
+  if (!case_node && !grid_node) errors.fail("study", "no [[case]] entries and no [grid]: nothing to run");
+  std::vector<std::string> varied;  // keys that cases set
+  if (case_node) {
+    const toml::array* list = case_node->as_array();
+    if (!list || !list->is_array_of_tables())
+      errors.fail("case", "expected [[case]] tables (id = \"...\" and robot-file keys)");
+    if (list->empty()) errors.fail("case", "empty list of cases");
+    std::set<std::string> ids;
+    for (size_t i = 0; i < list->size(); ++i) {
+      const toml::table& entry = *list->get(i)->as_table();
+      const std::string where = "case " + std::to_string(i + 1);
+      const toml::node* id = entry.get("id");
+      if (!id || !id->is_string()) errors.fail(where, "needs id = \"...\" (a unique name)");
+      StudyCase c;
+      c.id = std::string(id->as_string()->get());
+      if (!printable_id(c.id))
+        errors.fail(where + " id \"" + c.id + "\"", "must be 1-200 printable characters without , \" or |");
+      if (!ids.insert(c.id).second) errors.fail("case " + c.id, "duplicate case id");
+      std::vector<std::pair<std::string, const toml::node*>> leaves;
+      flatten(entry, "", leaves, false);
+      std::vector<Override> own;
+      for (const auto& [key, value] : leaves)
+        if (key != "id") {
+          own.push_back({key, toml_text(*value, "case " + c.id + ": " + key, errors)});
+          varied.push_back(key);
+        }
+      c.overrides = with_base(own);
+      study.cases.push_back(std::move(c));
+    }
+  } else {
+    const toml::table* grid = grid_node->as_table();
+    if (!grid) errors.fail("grid", "expected a section [grid] of axes (key = [values] or { from, to, step })");
+    std::vector<std::pair<std::string, const toml::node*>> leaves;
+    flatten(*grid, "", leaves, true);
+    if (leaves.empty()) errors.fail("grid", "empty grid: give at least one axis, e.g. controller.ks = [2000, 2500]");
+    for (const auto& [key, value] : leaves) study.axes.push_back({key, axis_values(key, *value, errors)});
+  }
+
+  // Validate every case against the robot file, exactly as --set would.
+  std::vector<std::string> schema_keys;
+  RobotSpec base_spec;
+  try {
+    base_spec = parse_robot_spec(study.robot_text, study.robot_path, base, study.gait);
+  } catch (const InputError& e) {
+    std::string message = e.what();
+    if (message.rfind("--set ", 0) == 0) message = message.substr(6);
+    errors.fail("base", message);
+  }
+  const std::string expected_kind = study.program;
+  if (to_string(base_spec.kind) != expected_kind)
+    errors.fail("study.robot",
+                study.robot_path + " describes a " + to_string(base_spec.kind) + ", not a " + expected_kind);
+  if (base_spec.dim != study.dim)
+    errors.fail("study.dim", std::to_string(study.dim) + " but " + study.robot_path +
+                                 " has robot.dim = " + std::to_string(base_spec.dim));
+  // Unknown keys are left to parse_robot_spec below: its message lists the section's keys.
+  schema_keys = robot_keys(base_spec.kind);
+  // Axes and parameter columns in schema order: the thesis's order (m_b, m_L, m_s, ks, k1..k5).
+  std::sort(study.axes.begin(), study.axes.end(), [&](const GridAxis& a, const GridAxis& b) {
+    return std::find(schema_keys.begin(), schema_keys.end(), a.key) <
+           std::find(schema_keys.begin(), schema_keys.end(), b.key);
+  });
+  for (const auto& axis : study.axes) varied.push_back(axis.key);
+  for (const auto& key : schema_keys)
+    if (std::find(varied.begin(), varied.end(), key) != varied.end()) study.parameter_keys.push_back(key);
+
+  if (study.is_grid()) {
+    size_t total = 1;
+    for (const auto& axis : study.axes) {
+      total *= axis.values.size();
+      if (total > kMaxCases) errors.fail("grid", "more than 1000000 cases");
+    }
+    // The product with the first axis varying slowest.
+    for (size_t n = 0; n < total; ++n) {
+      StudyCase c;
+      std::vector<Override> own;
+      size_t rest = n, stride = total;
+      for (const auto& axis : study.axes) {
+        stride /= axis.values.size();
+        const std::string& value = axis.values[rest / stride];
+        rest %= stride;
+        own.push_back({axis.key, value});
+        c.id += (c.id.empty() ? "" : ";") + axis.key + "=" + value;
+      }
+      c.overrides = with_base(own);
+      study.cases.push_back(std::move(c));
+    }
+  }
+
+  const toml::table robot_table = toml::parse(study.robot_text, study.robot_path);
+  for (auto& c : study.cases) {
+    try {
+      study.specs.push_back(parse_robot_spec(study.robot_text, study.robot_path, c.overrides, study.gait));
+    } catch (const InputError& e) {
+      std::string message = e.what();
+      if (message.rfind("--set ", 0) == 0) message = message.substr(6);
+      errors.fail((study.is_grid() ? "grid case " : "case ") + c.id, message);
+    }
+    for (const auto& key : study.parameter_keys) {
+      auto own = std::find_if(c.overrides.begin(), c.overrides.end(), [&](const Override& o) { return o.key == key; });
+      c.parameter_values.push_back(own != c.overrides.end() ? own->value : robot_file_value(robot_table, key, study.gait));
+    }
+  }
+  return study;
+}
+
+Study load_study(const std::string& path) {
+  std::string resolved = path;
+  std::error_code error;
+  if (!fs::exists(path, error) && fs::path(path).parent_path().empty()) {
+    fs::path shipped = fs::path(data_directory()) / "robots" / "studies" / path;
+    if (fs::exists(shipped, error)) resolved = shipped.string();
+  }
+  const std::string text = read_text(resolved, "study file");
+  return parse_study(text, resolved, fs::path(resolved).parent_path().string());
+}
+
+void set_study_duration(Study& study, double duration_s) {
+  if (!std::isfinite(duration_s) || duration_s <= 0 || duration_s > 1e6)
+    throw InputError("--duration " + shortest(duration_s) + ": must be in (0, 1e6] s");
+  study.duration_s = duration_s;
+}
+
+void set_study_perturbation(Study& study, int runs, double amplitude) {
+  if (runs < 0 || runs > kMaxPerturbRuns)
+    throw InputError("--perturb " + std::to_string(runs) + ": must be in [0, 100000] runs per case");
+  if (!std::isfinite(amplitude) || amplitude < 0 || amplitude > 10)
+    throw InputError("--perturb-amplitude " + shortest(amplitude) + ": must be in [0, 10] rad/s");
+  study.perturb_runs = runs;
+  study.perturb_amplitude = amplitude;
+}
+
+}  // namespace hopsim
