@@ -27,7 +27,7 @@ function(hopsim_add_test name)
 endfunction()
 
 add_subdirectory(unit)
-add_subdirectory(regression)
+add_subdirectory(monopod)
 add_subdirectory(cli)
 add_subdirectory(soak)
 add_subdirectory(render)

@@ -8,7 +8,7 @@
 
 namespace hopsim {
 
-std::array<double, 2> MotionCommand::desired_velocity(const Vec3& body_position, double max_speed) const {
+Vec2 MotionCommand::desired_velocity(const Vec3& body_position, double max_speed) const {
   if (mode == Mode::Target)
     return {desired_velocity_toward(target[0], body_position[0], max_speed),
             desired_velocity_toward(target[1], body_position[1], max_speed)};

@@ -19,8 +19,8 @@ Command MonopodController::update(const Estimate& e) {
   // monopod cannot servo yaw, and world-frame placement on a yawed body
   // feeds the yaw back until it falls (every 3D run within 200 s).
   const double yaw = spec_.dim == 3 ? e.angles.yaw : 0.0;
-  const std::array<double, 2> v = rotate_about_z({e.velocity[0], e.velocity[1]}, -yaw);
-  const std::array<double, 2> v_des = rotate_about_z(command.velocity_desired, -yaw);
+  const Vec2 v = rotate_about_z(e.velocity.head<2>(), -yaw);
+  const Vec2 v_des = rotate_about_z(command.velocity_desired, -yaw);
 
   // Per hip axis: the body angle it balances, and the velocity it controls.
   // About x the reference's convention uses roll and -v_y, and so -v_y_des

@@ -48,7 +48,7 @@ Command QuadrupedController::update(const Estimate& e) {
   // Laws run in the heading frame: the feet go where the body faces.
   Frame f;
   const double yaw = spec_.dim == 3 ? e.angles.yaw : 0.0;
-  f.velocity = rotate_about_z({e.velocity[0], e.velocity[1]}, -yaw);
+  f.velocity = rotate_about_z(e.velocity.head<2>(), -yaw);
   f.velocity_desired = rotate_about_z(command.velocity_desired, -yaw);
   f.max_angle = spec_.leg.angle_limit_deg * std::numbers::pi / 180;
   if (machine_.active_in_stance())

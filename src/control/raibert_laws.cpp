@@ -5,11 +5,6 @@
 
 namespace hopsim {
 
-std::array<double, 2> rotate_about_z(const std::array<double, 2>& v, double angle) {
-  const double c = std::cos(angle), s = std::sin(angle);
-  return {c * v[0] - s * v[1], s * v[0] + c * v[1]};
-}
-
 double desired_velocity_toward(double target_position, double position, double max_speed) {
   return std::clamp(target_position - position, -max_speed, max_speed);
 }

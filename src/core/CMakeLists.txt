@@ -1,2 +1,2 @@
 # The step's data and its building blocks: geometry, Euler angles, filters, contact phases.
-hopsim_library(hopsim_core SOURCES euler_angles.cpp filters.cpp contact_phase.cpp)
+hopsim_library(hopsim_core SOURCES geometry.cpp euler_angles.cpp filters.cpp contact_phase.cpp LINK Eigen3::Eigen)

@@ -4,11 +4,13 @@
 
 namespace hopsim {
 
-EulerAngles euler_angles_from_rotation(const std::array<double, 12>& R) {
+EulerAngles euler_angles_from_rotation(const Rotation& R) {
+  // SPEC writes these on ODE's row-major 3x4 layout: R[9] = R(2,1), R[10] = R(2,2),
+  // R[8] = R(2,0), R[4] = R(1,0), R[0] = R(0,0).
   EulerAngles angles;
-  angles.roll = std::atan2(R[9], R[10]);
-  angles.pitch = std::atan2(-R[8], std::sqrt(R[9] * R[9] + R[10] * R[10]));
-  angles.yaw = std::atan2(R[4], R[0]);
+  angles.roll = std::atan2(R(2, 1), R(2, 2));
+  angles.pitch = std::atan2(-R(2, 0), std::sqrt(R(2, 1) * R(2, 1) + R(2, 2) * R(2, 2)));
+  angles.yaw = std::atan2(R(1, 0), R(0, 0));
   return angles;
 }
 

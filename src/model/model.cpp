@@ -12,7 +12,7 @@ namespace {
 Pose pose_of(dBodyID body) {
   const dReal* p = dBodyGetPosition(body);
   const dReal* q = dBodyGetQuaternion(body);
-  return {{p[0], p[1], p[2]}, {q[0], q[1], q[2], q[3]}};
+  return {Vec3(p[0], p[1], p[2]), quaternion_from_wxyz(q)};
 }
 
 // Capsule mass with its axis along z, as the shapes lie (the reference
@@ -150,8 +150,7 @@ Sensors HopperModel::read_sensors(double time) const {
   s.time = time;
   const dReal* p = dBodyGetPosition(body_);
   s.body_position = {p[0], p[1], p[2]};
-  const dReal* R = dBodyGetRotation(body_);
-  for (int i = 0; i < 12; ++i) s.body_rotation[i] = R[i];
+  s.body_rotation = rotation_from_ode(dBodyGetRotation(body_));
   s.body_contact = body_contact_;
   s.leg_count = static_cast<int>(legs_.size());
   for (size_t i = 0; i < legs_.size(); ++i) {

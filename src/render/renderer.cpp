@@ -29,7 +29,7 @@ constexpr double kViewScale = 0.8;    // tan(half field of view) across the wide
 // Direction towards the light (any length). From behind the default camera's
 // right shoulder, so the faces the camera sees are lit and shadows fall
 // back-left of the robot, in view.
-constexpr Vec3 kTowardLight{1.0, -0.5, 1.2};
+const Vec3 kTowardLight(1.0, -0.5, 1.2);
 constexpr float kShadowIntensity = 0.5f;  // ground brightness inside a shadow, 0..1
 constexpr double kGroundTile = 1.0;       // m, one repeat of ground.png
 constexpr double kGroundHalfSize = 150.0; // m, ground reaches past the far plane
@@ -127,17 +127,12 @@ std::array<double, 16> column_major(const Matrix4& m) {
   return columns;
 }
 
-using Matrix3 = std::array<double, 9>;  // row-major rotation
-
-// ODE's quaternion (w, x, y, z), body to world; normalised so that slightly
-// drifted quaternions from a log still give a rotation.
-Matrix3 rotation_from_quaternion(const Quaternion& q) {
-  double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+// ODE's quaternion, body to world, normalised so that slightly drifted
+// quaternions from a log still give a rotation.
+Rotation rotation_of_unit(const Quaternion& q) {
+  double norm = std::sqrt(q.w() * q.w() + q.x() * q.x() + q.y() * q.y() + q.z() * q.z());
   if (!(norm > 0)) norm = 1;
-  const double w = q[0] / norm, x = q[1] / norm, y = q[2] / norm, z = q[3] / norm;
-  return {1 - 2 * (y * y + z * z), 2 * (x * y - w * z),     2 * (x * z + w * y),
-          2 * (x * y + w * z),     1 - 2 * (x * x + z * z), 2 * (y * z - w * x),
-          2 * (x * z - w * y),     2 * (y * z + w * x),     1 - 2 * (x * x + y * y)};
+  return rotation_from_quaternion(Quaternion(q.w() / norm, q.x() / norm, q.y() / norm, q.z() / norm));
 }
 
 // ---- Meshes -------------------------------------------------------------------
@@ -273,17 +268,17 @@ void add_shape_mesh(Mesh& mesh, const Shape& shape) {
 
 // Moves a mesh from body to world coordinates.
 void transform_to_world(Mesh& mesh, const Pose& pose) {
-  const Matrix3 r = rotation_from_quaternion(pose.orientation);
+  const Rotation r = rotation_of_unit(pose.orientation);
   const Vec3& t = pose.position;
   for (std::size_t i = 0; i < mesh.positions.size(); i += 3) {
     const double x = mesh.positions[i], y = mesh.positions[i + 1], z = mesh.positions[i + 2];
-    mesh.positions[i] = static_cast<float>(r[0] * x + r[1] * y + r[2] * z + t[0]);
-    mesh.positions[i + 1] = static_cast<float>(r[3] * x + r[4] * y + r[5] * z + t[1]);
-    mesh.positions[i + 2] = static_cast<float>(r[6] * x + r[7] * y + r[8] * z + t[2]);
+    mesh.positions[i] = static_cast<float>(r(0, 0) * x + r(0, 1) * y + r(0, 2) * z + t[0]);
+    mesh.positions[i + 1] = static_cast<float>(r(1, 0) * x + r(1, 1) * y + r(1, 2) * z + t[1]);
+    mesh.positions[i + 2] = static_cast<float>(r(2, 0) * x + r(2, 1) * y + r(2, 2) * z + t[2]);
     const double nx = mesh.normals[i], ny = mesh.normals[i + 1], nz = mesh.normals[i + 2];
-    mesh.normals[i] = static_cast<float>(r[0] * nx + r[1] * ny + r[2] * nz);
-    mesh.normals[i + 1] = static_cast<float>(r[3] * nx + r[4] * ny + r[5] * nz);
-    mesh.normals[i + 2] = static_cast<float>(r[6] * nx + r[7] * ny + r[8] * nz);
+    mesh.normals[i] = static_cast<float>(r(0, 0) * nx + r(0, 1) * ny + r(0, 2) * nz);
+    mesh.normals[i + 1] = static_cast<float>(r(1, 0) * nx + r(1, 1) * ny + r(1, 2) * nz);
+    mesh.normals[i + 2] = static_cast<float>(r(2, 0) * nx + r(2, 1) * ny + r(2, 2) * nz);
   }
 }
 

@@ -99,7 +99,7 @@ std::vector<TelemetryColumn> telemetry_columns(int leg_count) {
     add(c, pose_names[k], field < 3 ? "m" : "", field < 3 ? "body position" : "orientation quaternion",
         [body, field](const StepView& v) {
           const Pose& p = v.poses.poses[body];
-          return field < 3 ? p.position[field] : p.orientation[field - 3];
+          return field < 3 ? p.position[field] : quaternion_component_wxyz(p.orientation, field - 3);
         });
   }
   return c;
@@ -185,7 +185,9 @@ long parse_telemetry_log(std::istream& in, const std::string& path, int leg_coun
     poses.count = 1 + 2 * leg_count;
     for (int b = 0; b < poses.count; ++b) {
       for (int f = 0; f < 3; ++f) poses.poses[b].position[f] = values[index[1 + 7 * b + f]];
-      for (int f = 0; f < 4; ++f) poses.poses[b].orientation[f] = values[index[1 + 7 * b + 3 + f]];
+      double wxyz[4];
+      for (int f = 0; f < 4; ++f) wxyz[f] = values[index[1 + 7 * b + 3 + f]];
+      poses.poses[b].orientation = quaternion_from_wxyz(wxyz);
     }
     on_row(t, poses);
     last_time = t;

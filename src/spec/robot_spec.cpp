@@ -200,14 +200,14 @@ double read_number(const toml::node& node, const KeyRule& rule, const Origin& or
   return value;
 }
 
-template <size_t N>
-std::array<double, N> read_vector(const toml::node& node, const KeyRule& rule, const Origin& origin) {
+template <int N>
+Eigen::Matrix<double, N, 1> read_vector(const toml::node& node, const KeyRule& rule, const Origin& origin) {
   const toml::array* array = node.as_array();
   if (!array || array->size() != N)
     origin.fail(rule.key, "must be an array of " + std::to_string(N) + " numbers");
-  std::array<double, N> out{};
-  for (size_t i = 0; i < N; ++i)
-    out[i] = read_number(*array->get(i), rule, origin, "element " + std::to_string(i + 1) + " ");
+  Eigen::Matrix<double, N, 1> out;
+  for (int i = 0; i < N; ++i)
+    out[i] = read_number(*array->get(static_cast<size_t>(i)), rule, origin, "element " + std::to_string(i + 1) + " ");
   return out;
 }
 

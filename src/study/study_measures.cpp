@@ -21,8 +21,7 @@ double median(std::vector<double> values) {
 
 // World x of the slider's tip: its centre minus half its length and its cap along its own z.
 double foot_tip_x(const Pose& slider, const RobotSpec& spec) {
-  const auto& [w, x, y, z] = slider.orientation;
-  const double axis_x = 2 * (x * z + w * y);  // x component of the slider's z axis in the world
+  const double axis_x = rotation_from_quaternion(slider.orientation)(0, 2);  // the slider's z axis, world x
   return slider.position[0] - (spec.slider.length / 2 + spec.slider.radius) * axis_x;
 }
 

@@ -1,8 +1,8 @@
-hopsim_add_test(unit_tests LABELS unit SOURCES
-  filters_test.cpp
-  euler_angles_test.cpp
-  contact_phase_test.cpp
-  raibert_laws_test.cpp
-  robot_spec_test.cpp
-  simulation_test.cpp
-)
+# Unit tests mirror the sources: tests/unit/<layer>/<file>_test.cpp tests src/<layer>/<file>.cpp.
+# One executable per layer.
+hopsim_add_test(unit_core LABELS unit core SOURCES
+  core/filters_test.cpp core/euler_angles_test.cpp core/contact_phase_test.cpp core/geometry_test.cpp)
+hopsim_add_test(unit_spec LABELS unit spec SOURCES spec/robot_spec_test.cpp)
+hopsim_add_test(unit_control LABELS unit control SOURCES
+  control/raibert_laws_test.cpp control/leg_state_machine_test.cpp control/quadruped_laws_test.cpp)
+hopsim_add_test(unit_run LABELS unit run SOURCES run/simulation_test.cpp)

@@ -17,11 +17,11 @@ namespace hopsim {
 struct MotionCommand {
   enum class Mode { Velocity, Target };
   Mode mode = Mode::Velocity;
-  std::array<double, 2> velocity{};  // m/s, (x, y), limited to the robot's max speed
-  std::array<double, 2> target{};    // m, (x, y) world position
+  Vec2 velocity = Vec2::Zero();  // m/s, (x, y), limited to the robot's max speed
+  Vec2 target = Vec2::Zero();    // m, (x, y) world position
 
   // v_des per axis (SPEC section 2).
-  std::array<double, 2> desired_velocity(const Vec3& body_position, double max_speed) const;
+  Vec2 desired_velocity(const Vec3& body_position, double max_speed) const;
 };
 
 // Extra named counts a controller adds to the run summary (e.g. stances per leg).

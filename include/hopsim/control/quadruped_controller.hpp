@@ -29,13 +29,13 @@ class QuadrupedController final : public Controller {
  private:
   struct VirtualLeg {
     std::array<int, 2> legs{};  // indices into the robot's legs
-    Vec2 centre{};              // m, midpoint of the two hips (body frame)
+    Vec2 centre = Vec2::Zero();              // m, midpoint of the two hips (body frame)
     Phase phase = Phase::Sky;   // GROUND when either foot is
     GroundTimeMeter ground_time;
   };
   // What every leg law of one step needs, in the heading frame.
   struct Frame {
-    Vec2 velocity{}, velocity_desired{};  // m/s, heading frame (x forward)
+    Vec2 velocity = Vec2::Zero(), velocity_desired = Vec2::Zero();  // m/s, heading frame (x forward)
     double max_angle = 0;                 // rad, hip stops
   };
   void fly(const Estimate& e, const Frame& f, const VirtualLeg& pair, Command& out) const;

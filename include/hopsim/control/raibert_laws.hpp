@@ -8,10 +8,6 @@
 
 namespace hopsim {
 
-// A horizontal vector turned by angle (rad) about z; with -yaw it takes a
-// world velocity into the heading frame, where the hip axes point.
-std::array<double, 2> rotate_about_z(const std::array<double, 2>& v, double angle);
-
 // Desired velocity toward a target position, per axis:
 // v_des = clamp(P_des - p, -v_max, v_max).
 double desired_velocity_toward(double target_position, double position, double max_speed);

@@ -1,7 +1,9 @@
-// Body roll, pitch and yaw from ODE's row-major 3x4 rotation (SPEC section 2).
+// Body roll, pitch and yaw from its rotation (SPEC section 2). Not Eigen's
+// eulerAngles(): SPEC's atan2 formulas give roll and yaw in (-pi, pi] and
+// pitch in [-pi/2, pi/2], the ranges the laws and the unwrapper expect.
 #pragma once
 
-#include <array>
+#include "hopsim/core/geometry.hpp"
 
 namespace hopsim {
 
@@ -11,7 +13,6 @@ struct EulerAngles {
   double yaw = 0;    // rad, about z
 };
 
-// R is ODE's dMatrix3 layout: R[4*row + col], column 3 unused.
-EulerAngles euler_angles_from_rotation(const std::array<double, 12>& R);
+EulerAngles euler_angles_from_rotation(const Rotation& R);
 
 }  // namespace hopsim

@@ -27,8 +27,8 @@ struct LegSensors {
 
 struct Sensors {
   double time = 0;                        // s
-  Vec3 body_position{};                   // m
-  std::array<double, 12> body_rotation{}; // ODE dMatrix3, row-major 3x4
+  Vec3 body_position = Vec3::Zero();              // m
+  Rotation body_rotation = Rotation::Identity();  // body to world
   bool body_contact = false;              // the body box touches the ground
   int leg_count = 0;
   std::array<LegSensors, kMaxLegs> legs{};
@@ -48,11 +48,11 @@ struct LegEstimate {
 
 struct Estimate {
   double time = 0;          // s
-  Vec3 position{};          // m, body centre
-  Vec3 velocity{};          // m/s, filtered derivative of position
-  Vec3 acceleration{};      // m/s^2, filtered derivative of velocity
+  Vec3 position = Vec3::Zero();      // m, body centre
+  Vec3 velocity = Vec3::Zero();      // m/s, filtered derivative of position
+  Vec3 acceleration = Vec3::Zero();  // m/s^2, filtered derivative of velocity
   EulerAngles angles;       // rad; yaw unwrapped
-  Vec3 angle_rates{};       // rad/s: roll, pitch, yaw rates (filtered derivatives)
+  Vec3 angle_rates = Vec3::Zero();   // rad/s: roll, pitch, yaw rates (filtered derivatives)
   int leg_count = 0;
   std::array<LegEstimate, kMaxLegs> legs{};
 };
@@ -66,8 +66,8 @@ struct LegCommand {
 
 struct Command {
   std::array<LegCommand, kMaxLegs> legs{};
-  std::array<double, 2> velocity_desired{};  // m/s, (x, y)
-  std::array<double, 2> foot_placement{};    // m, desired contact position p_des (x, y)
+  Vec2 velocity_desired = Vec2::Zero();  // m/s, (x, y)
+  Vec2 foot_placement = Vec2::Zero();    // m, desired contact position p_des (x, y)
   int leg_state = 0;                         // biped/quadruped state 1..4; 0 for the monopod
 };
 

@@ -14,8 +14,8 @@
 namespace hopsim {
 
 struct InitialConditions {
-  Vec3 body_angular_velocity{};  // rad/s, a perturbation of the resting start
-  Vec3 position_offset{};        // m, shifts the whole robot (only rounding changes)
+  Vec3 body_angular_velocity = Vec3::Zero();  // rad/s, a perturbation of the resting start
+  Vec3 position_offset = Vec3::Zero();        // m, shifts the whole robot (only rounding changes)
 };
 
 // Poses of the robot's bodies in a fixed order: body, then leg i and slider i

@@ -19,8 +19,8 @@ namespace hopsim {
 // render.camera_hpr): the renderer holds no robot's framing of its own.
 struct CameraRig {
   bool follow = true;  // true: xyz is an offset from Scene::focus; false: absolute
-  Vec3 xyz{};          // m, offset from the focus (follow) or world position (fixed)
-  Vec3 hpr{};          // deg, drawstuff heading/pitch/roll (absolute in both modes)
+  Vec3 xyz = Vec3::Zero();  // m, offset from the focus (follow) or world position (fixed)
+  Vec3 hpr = Vec3::Zero();  // deg, drawstuff heading/pitch/roll (absolute in both modes)
 };
 
 // The camera for one frame: a following rig sits at focus + offset.

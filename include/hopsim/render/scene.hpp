@@ -21,21 +21,21 @@ struct Shape {
   // Box: full side lengths (x, y, z) in m. Capsule and Cylinder: (radius,
   // length of the cylindrical part along local z, unused); Sphere: (radius,
   // unused, unused). Capsule lengths exclude the caps, as in ODE.
-  Vec3 size{0, 0, 0};
+  Vec3 size = Vec3::Zero();
   Pose pose;
   Rgba color;
 };
 
 // drawstuff's viewpoint convention: position, then heading/pitch/roll in degrees.
 struct Camera {
-  Vec3 xyz{0, 0, 0};  // m
-  Vec3 hpr{0, 0, 0};  // deg
+  Vec3 xyz = Vec3::Zero();  // m
+  Vec3 hpr = Vec3::Zero();  // deg
 };
 
 struct Scene {
   double time = 0;           // s, simulated time the frame shows
   std::vector<Shape> shapes;  // drawn in order; each casts a shadow
-  Vec3 focus{0, 0, 0};        // m, the point a following camera tracks (the body centre)
+  Vec3 focus = Vec3::Zero();  // m, the point a following camera tracks (the body centre)
 };
 
 }  // namespace hopsim

@@ -10,15 +10,13 @@
 
 namespace hopsim {
 
-using Vec2 = std::array<double, 2>;
-
 enum class RobotKind { Monopod, Biped, Quadruped };
 
 struct BodySpec {
-  Vec3 size{};      // m, box side lengths
+  Vec3 size = Vec3::Zero();      // m, box side lengths
   double mass = 0;  // kg
-  Vec3 position{};  // m, initial centre
-  Vec3 color{};     // rgb 0..1
+  Vec3 position = Vec3::Zero();  // m, initial centre
+  Vec3 color = Vec3::Zero();     // rgb 0..1
 };
 
 struct LegSpec {
@@ -26,7 +24,7 @@ struct LegSpec {
   double radius = 0;           // m
   double mass = 0;             // kg, each leg
   double angle_limit_deg = 0;  // deg, hip stops at +-this on every axis
-  Vec3 color{};
+  Vec3 color = Vec3::Zero();  // rgb 0..1
 };
 
 struct SliderSpec {
@@ -37,7 +35,7 @@ struct SliderSpec {
   double lower_stop = 0;  // m, joint position (positive = longer leg)
   double middle_stop = 0; // m, biped/quadruped: lower stop while the active leg stands
   double upper_stop = 0;  // m
-  Vec3 color{};
+  Vec3 color = Vec3::Zero();  // rgb 0..1
 };
 
 struct ControllerSpec {
@@ -83,8 +81,8 @@ struct SimSpec {
 };
 
 struct RenderSpec {
-  Vec3 camera_offset{};  // m, following camera position relative to the body
-  Vec3 camera_hpr{};     // deg, heading/pitch/roll (drawstuff convention)
+  Vec3 camera_offset = Vec3::Zero();  // m, following camera position relative to the body
+  Vec3 camera_hpr = Vec3::Zero();     // deg, heading/pitch/roll (drawstuff convention)
 };
 
 struct RobotSpec {

@@ -6,7 +6,7 @@
 namespace hopsim {
 namespace {
 
-std::array<double, 12> ode_rotation(double roll, double pitch, double yaw) {
+Rotation ode_rotation(double roll, double pitch, double yaw) {
   // ODE's own construction, R = Rz(yaw) Ry(pitch) Rx(roll), via a quaternion product.
   dQuaternion qx, qy, qz, qyx, q;
   dQFromAxisAndAngle(qx, 1, 0, 0, roll);
@@ -16,9 +16,7 @@ std::array<double, 12> ode_rotation(double roll, double pitch, double yaw) {
   dQMultiply0(q, qz, qyx);
   dMatrix3 R;
   dQtoR(q, R);
-  std::array<double, 12> out{};
-  for (int i = 0; i < 12; ++i) out[i] = R[i];
-  return out;
+  return rotation_from_ode(R);
 }
 
 TEST(EulerAngles, IdentityIsZero) {
@@ -46,9 +44,9 @@ TEST(EulerAngles, RecoversCombinedZYXAngles) {
 }
 
 TEST(EulerAngles, PositivePitchTipsTheNoseDown) {
-  // A positive rotation about +y turns +x toward -z: the row-0 z-component R[8] goes negative.
-  auto R = ode_rotation(0, 0.2, 0);
-  EXPECT_LT(R[8], 0);
+  // A positive rotation about +y turns +x toward -z: R(2, 0) (ODE's R[8]) goes negative.
+  const Rotation R = ode_rotation(0, 0.2, 0);
+  EXPECT_LT(R(2, 0), 0);
   EXPECT_GT(euler_angles_from_rotation(R).pitch, 0);
 }
 
