@@ -6,4 +6,4 @@ hopsim_add_test(unit_spec LABELS unit spec SOURCES spec/robot_spec_test.cpp)
 hopsim_add_test(unit_control LABELS unit control SOURCES
   control/raibert_laws_test.cpp control/leg_state_machine_test.cpp control/quadruped_laws_test.cpp)
 hopsim_add_test(unit_run LABELS unit run SOURCES run/simulation_test.cpp run/summary_test.cpp)
-hopsim_add_test(unit_io LABELS unit io SOURCES io/atomic_file_test.cpp)
+hopsim_add_test(unit_io LABELS unit io SOURCES io/atomic_file_test.cpp io/data_paths_test.cpp)
