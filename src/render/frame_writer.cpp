@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <array>
 #include <cerrno>
-#include <charconv>
 #include <cstdlib>
 #include <filesystem>
 #include <numeric>
@@ -18,6 +17,7 @@
 
 #include "hopsim/core/errors.hpp"
 #include "hopsim/render/png_image.hpp"
+#include "hopsim/io/number_format.hpp"
 #include "hopsim/io/thread_clock.hpp"
 
 namespace hopsim {
@@ -42,12 +42,6 @@ std::string shell_quoted(std::string_view text) {
     }
   }
   return quoted + "'";
-}
-
-std::string shortest_decimal(double value) {
-  std::array<char, 64> text{};
-  const auto result = std::to_chars(text.data(), text.data() + text.size(), value);
-  return std::string(text.data(), result.ptr);
 }
 
 // Writer threads must not die from SIGPIPE when ffmpeg exits early; with

@@ -1,10 +1,11 @@
 #include "hopsim/run/summary.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <sstream>
+
+#include "hopsim/io/number_format.hpp"
 
 namespace hopsim {
 
@@ -98,10 +99,7 @@ std::string format_value(const SummaryValue& value) {
         } else if constexpr (std::is_same_v<V, long>) {
           return std::to_string(v);
         } else if constexpr (std::is_same_v<V, double>) {
-          if (!std::isfinite(v)) return "null";
-          char buffer[32];
-          auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
-          return std::string(buffer, result.ptr);
+          return std::isfinite(v) ? shortest_decimal(v) : "null";
         } else {
           return json_string(v);
         }
@@ -121,10 +119,7 @@ std::string summary_json(const Summary& summary) {
 std::string summary_text(const Summary& s) {
   auto num = [&](const char* key, int decimals) {
     double v = s.number(key);
-    if (!std::isfinite(v)) return std::string("n/a");
-    char buffer[64];
-    std::snprintf(buffer, sizeof buffer, "%.*f", decimals, v);
-    return std::string(buffer);
+    return std::isfinite(v) ? fixed_decimal(v, decimals) : std::string("n/a");
   };
   auto text = [&](const char* key) {
     const SummaryValue* v = s.find(key);

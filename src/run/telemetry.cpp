@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "hopsim/core/errors.hpp"
+#include "hopsim/io/number_format.hpp"
 
 namespace hopsim {
 
@@ -118,11 +119,9 @@ void TelemetryWriter::on_step(const Simulation& sim) {
   const BodyPoses poses = sim.poses();
   const StepView view{sim.sensors(), sim.estimate(), sim.command(), poses};
   row_.clear();
-  char buffer[32];
   for (size_t i = 0; i < columns_.size(); ++i) {
     if (i) row_ += ',';
-    auto result = std::to_chars(buffer, buffer + sizeof buffer, columns_[i].value(view));
-    row_.append(buffer, result.ptr);
+    append_shortest_decimal(row_, columns_[i].value(view));
   }
   row_ += '\n';
   std::fwrite(row_.data(), 1, row_.size(), out_);

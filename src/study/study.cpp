@@ -3,7 +3,6 @@
 #include <toml++/toml.h>
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -14,6 +13,7 @@
 #include <sstream>
 
 #include "hopsim/io/data_paths.hpp"
+#include "hopsim/io/number_format.hpp"
 #include "hopsim/core/errors.hpp"
 #include "hopsim/spec/gait.hpp"
 #include "hopsim/study/study_measures.hpp"
@@ -25,13 +25,6 @@ namespace fs = std::filesystem;
 
 constexpr int kMaxPerturbRuns = 100000;
 constexpr size_t kMaxCases = 1000000;
-
-std::string shortest(double v) {
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  char buffer[32];
-  auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
-  return std::string(buffer, result.ptr);
-}
 
 std::string join(const std::vector<std::string>& items, const char* separator = ", ") {
   std::string out;
@@ -52,7 +45,7 @@ std::string toml_text(const toml::node& node, const std::string& where, const St
   if (auto v = node.as_integer()) return std::to_string(v->get());
   if (auto v = node.as_floating_point()) {
     if (std::isnan(v->get())) errors.fail(where, "nan is not a value a study can run");
-    return shortest(v->get());
+    return shortest_decimal(v->get());
   }
   if (auto v = node.as_boolean()) return v->get() ? "true" : "false";
   if (auto v = node.as_string()) {
@@ -99,7 +92,7 @@ double number_at(const toml::table& table, const std::string& key, const std::st
   if (!node) return fallback;
   std::optional<double> v = node->value<double>();
   if (!v || !std::isfinite(*v) || *v < min || *v > max)
-    errors.fail(where, "expected a number in [" + shortest(min) + ", " + shortest(max) + "]");
+    errors.fail(where, "expected a number in [" + shortest_decimal(min) + ", " + shortest_decimal(max) + "]");
   return *v;
 }
 
@@ -126,7 +119,8 @@ std::vector<std::string> axis_values(const std::string& key, const toml::node& n
     double to = number_at(*range, "to", where + ".to", 0, -1e300, 1e300, errors);
     double step = number_at(*range, "step", where + ".step", 0, 0, 1e300, errors);
     if (step <= 0) errors.fail(where + ".step", "must be > 0");
-    if (to < from) errors.fail(where, "to (" + shortest(to) + ") must be >= from (" + shortest(from) + ")");
+    if (to < from)
+      errors.fail(where, "to (" + shortest_decimal(to) + ") must be >= from (" + shortest_decimal(from) + ")");
     double count = std::floor((to - from) / step + 1e-9) + 1;
     if (count > static_cast<double>(kMaxCases)) errors.fail(where, "more than 1000000 values");
     // Each value from its index, so no rounding accumulates along the axis,
@@ -134,7 +128,7 @@ std::vector<std::string> axis_values(const std::string& key, const toml::node& n
     for (long i = 0; i < static_cast<long>(count); ++i) {
       char rounded[32];
       std::snprintf(rounded, sizeof rounded, "%.12g", from + static_cast<double>(i) * step);
-      values.push_back(shortest(std::strtod(rounded, nullptr)));
+      values.push_back(shortest_decimal(std::strtod(rounded, nullptr)));
     }
   } else {
     errors.fail(where, "expected a list of values [a, b, ...] or a range { from = A, to = B, step = S }");
@@ -401,7 +395,7 @@ Study load_study(const std::string& path) {
 
 void set_study_duration(Study& study, double duration_s) {
   if (!std::isfinite(duration_s) || duration_s <= 0 || duration_s > 1e6)
-    throw InputError("--duration " + shortest(duration_s) + ": must be in (0, 1e6] s");
+    throw InputError("--duration " + shortest_decimal(duration_s) + ": must be in (0, 1e6] s");
   study.duration_s = duration_s;
 }
 
@@ -409,7 +403,7 @@ void set_study_perturbation(Study& study, int runs, double amplitude) {
   if (runs < 0 || runs > kMaxPerturbRuns)
     throw InputError("--perturb " + std::to_string(runs) + ": must be in [0, 100000] runs per case");
   if (!std::isfinite(amplitude) || amplitude < 0 || amplitude > 10)
-    throw InputError("--perturb-amplitude " + shortest(amplitude) + ": must be in [0, 10] rad/s");
+    throw InputError("--perturb-amplitude " + shortest_decimal(amplitude) + ": must be in [0, 10] rad/s");
   study.perturb_runs = runs;
   study.perturb_amplitude = amplitude;
 }

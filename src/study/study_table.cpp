@@ -17,6 +17,7 @@
 
 #include "hopsim/control/controller.hpp"
 #include "hopsim/core/errors.hpp"
+#include "hopsim/io/number_format.hpp"
 #include "hopsim/run/run.hpp"
 #include "hopsim/study/study_measures.hpp"
 
@@ -28,12 +29,6 @@ const std::vector<std::string> kConfigKeys = {"robot", "dim", "gait", "duration_
 const std::vector<std::string> kMeasureKeys = {"apex_clearance_m", "placement_error_m", "leg_settle_s"};
 const std::vector<std::string> kConditionKeys = {"pitch_ok", "hop_ok", "placement_ok"};
 
-std::string shortest(double v) {
-  char buffer[32];
-  auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
-  return std::string(buffer, result.ptr);
-}
-
 bool contains(const std::vector<std::string>& list, const std::string& item) {
   return std::find(list.begin(), list.end(), item) != list.end();
 }
@@ -42,7 +37,7 @@ bool contains(const std::vector<std::string>& list, const std::string& item) {
 std::string cell(const SummaryValue* value) {
   if (!value) return "";
   if (auto s = std::get_if<std::string>(value)) return *s;
-  if (auto d = std::get_if<double>(value)) return std::isfinite(*d) ? shortest(*d) : "";
+  if (auto d = std::get_if<double>(value)) return std::isfinite(*d) ? shortest_decimal(*d) : "";
   if (std::holds_alternative<std::monostate>(*value)) return "";
   return format_value(*value);
 }
@@ -100,7 +95,7 @@ std::string serialize_summary(const Summary& summary) {
       out += "s\t";
       for (char c : *s) out += (c == '\n' || c == '\t') ? ' ' : c;
     } else if (auto d = std::get_if<double>(&value)) {
-      out += "d\t" + shortest(*d);
+      out += "d\t" + shortest_decimal(*d);
     } else if (auto l = std::get_if<long>(&value)) {
       out += "l\t" + std::to_string(*l);
     } else if (auto b = std::get_if<bool>(&value)) {
@@ -206,9 +201,9 @@ CsvRow StudyTable::make_row(size_t case_index, const std::vector<Summary>& runs)
   } else {
     for (const auto& key : kConfigKeys) cells[key] = cell(runs.front().find(key));
     cells["runs"] = std::to_string(runs.size());
-    cells["perturb_amplitude"] = shortest(study_.perturb_amplitude);
+    cells["perturb_amplitude"] = shortest_decimal(study_.perturb_amplitude);
     cells["falls"] = std::to_string(falls);
-    cells["fall_fraction"] = shortest(static_cast<double>(falls) / static_cast<double>(runs.size()));
+    cells["fall_fraction"] = shortest_decimal(static_cast<double>(falls) / static_cast<double>(runs.size()));
     for (const auto& key : ensemble_keys_) {
       // Over the runs where the value is defined (a fallen run has no apex, say); in seed order.
       double sum = 0;
@@ -220,8 +215,8 @@ CsvRow StudyTable::make_row(size_t case_index, const std::vector<Summary>& runs)
       for (const Summary& run : runs)
         if (double v = run.number(key); std::isfinite(v)) squares += (v - mean) * (v - mean);
       const double std_dev = n > 1 ? std::sqrt(squares / static_cast<double>(n - 1)) : (n == 1 ? 0 : kNaN);
-      cells[key + "_mean"] = std::isfinite(mean) ? shortest(mean) : "";
-      cells[key + "_std"] = std::isfinite(std_dev) ? shortest(std_dev) : "";
+      cells[key + "_mean"] = std::isfinite(mean) ? shortest_decimal(mean) : "";
+      cells[key + "_std"] = std::isfinite(std_dev) ? shortest_decimal(std_dev) : "";
     }
   }
   cells["case"] = c.id;
@@ -241,9 +236,9 @@ std::optional<size_t> StudyTable::finished_case(const CsvRow& row) const {
   if (row[0] != c.id) return std::nullopt;
   for (size_t k = 0; k < study_.parameter_keys.size(); ++k)
     if (row[2 + k] != c.parameter_values[k]) return std::nullopt;
-  if (row[column("duration_s")] != shortest(study_.duration_s)) return std::nullopt;
+  if (row[column("duration_s")] != shortest_decimal(study_.duration_s)) return std::nullopt;
   if (study_.perturb_runs > 0 && (row[column("runs")] != std::to_string(study_.perturb_runs) ||
-                                  row[column("perturb_amplitude")] != shortest(study_.perturb_amplitude)))
+                                  row[column("perturb_amplitude")] != shortest_decimal(study_.perturb_amplitude)))
     return std::nullopt;
   return index;
 }
@@ -322,10 +317,7 @@ struct RowView {
 
 std::string fixed(const std::string& text, int decimals) {
   const double v = parse_number(text);
-  if (!std::isfinite(v)) return "-";
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, v);
-  return buffer;
+  return std::isfinite(v) ? fixed_decimal(v, decimals) : "-";
 }
 
 std::string parameter_label(const std::string& key) {
@@ -353,11 +345,11 @@ std::string study_markdown(const Study& study, const StudyTable& table, const st
   out << "# " << (study.title.empty() ? study.name : study.title) << "\n\n";
   out << "Study `" << study.name << "`: " << study.program << " " << study.dim << "D"
       << (study.gait.empty() ? "" : " " + study.gait) << ", robot file `"
-      << std::filesystem::path(study.robot_path).filename().string() << "`, " << shortest(study.duration_s)
+      << std::filesystem::path(study.robot_path).filename().string() << "`, " << shortest_decimal(study.duration_s)
       << " s runs";
   if (study.perturb_runs > 0)
     out << ", ensembles of " << study.perturb_runs << " runs (initial body rates perturbed by up to "
-        << shortest(study.perturb_amplitude) << " rad/s, seeds 1.." << study.perturb_runs << ")";
+        << shortest_decimal(study.perturb_amplitude) << " rad/s, seeds 1.." << study.perturb_runs << ")";
   size_t stable = 0;
   for (const auto& row : rows) stable += RowView{table, row}.get("verdict") == "stable";
   out << ". Stable: " << stable << " of " << rows.size() << " cases.\n\n";
@@ -477,7 +469,7 @@ std::string write_stability_map(const Study& study, const StudyTable& table, con
   script << "set terminal pngcairo size 900,700 font 'sans,10'\n"
          << "set output " << gnuplot_quote(temporary) << "\n"
          << "set title "
-         << gnuplot_quote((study.title.empty() ? study.name : study.title) + " (" + shortest(study.duration_s) +
+         << gnuplot_quote((study.title.empty() ? study.name : study.title) + " (" + shortest_decimal(study.duration_s) +
                           " s runs" +
                           (study.perturb_runs > 0 ? ", ensembles of " + std::to_string(study.perturb_runs) : "") + ")")
          << "\n"
