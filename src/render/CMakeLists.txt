@@ -1,3 +1,4 @@
 # Scene -> pixels -> PNG/MP4, off-screen through OSMesa. Knows nothing of ODE.
-hopsim_library(hopsim_render SOURCES offscreen_context.cpp renderer.cpp png_image.cpp frame_writer.cpp frame_recorder.cpp
+hopsim_library(hopsim_render SOURCES offscreen_context.cpp camera.cpp shape_mesh.cpp sky_and_ground.cpp
+  textures.cpp renderer.cpp png_image.cpp frame_writer.cpp frame_recorder.cpp
   LINK hopsim_io PkgConfig::OSMESA PNG::PNG ZLIB::ZLIB Threads::Threads)

@@ -11,6 +11,7 @@
 
 #include "hopsim/core/errors.hpp"
 #include "hopsim/render/offscreen_context.hpp"
+#include "hopsim/render/textures.hpp"
 
 namespace hopsim {
 

@@ -303,39 +303,6 @@ TEST(Renderer, GroundTextureIsFixedToTheWorld) {
   EXPECT_LT(mean_difference(start, render_from_x(1.0)), 1.0);
 }
 
-TEST(Renderer, FollowsDrawstuffsViewpointConvention) {
-  Camera camera;
-  camera.xyz = {1, 2, 3};
-  auto expect_at_centre = [&](const Vec3& point) {
-    const auto pixel = project_to_pixel(camera, 640, 480, point);
-    ASSERT_TRUE(pixel.has_value());
-    EXPECT_NEAR(pixel->x, 320, 1e-6);
-    EXPECT_NEAR(pixel->y, 240, 1e-6);
-  };
-  camera.hpr = {0, 0, 0};  // looks along +x
-  expect_at_centre({11, 2, 3});
-  EXPECT_FALSE(project_to_pixel(camera, 640, 480, {-9, 2, 3}).has_value());  // behind
-  EXPECT_LT(project_to_pixel(camera, 640, 480, {11, 2, 4})->y, 240);       // up is up
-  EXPECT_LT(project_to_pixel(camera, 640, 480, {11, 3, 3})->x, 320);       // +y is on the left
-  camera.hpr = {90, 0, 0};  // looks along +y
-  expect_at_centre({1, 12, 3});
-  camera.hpr = {0, -30, 0};  // negative pitch looks down
-  expect_at_centre({1 + 10 * std::cos(M_PI / 6), 2, 3 - 10 * std::sin(M_PI / 6)});
-}
-
-TEST(Renderer, FollowingCameraSitsAtFocusPlusOffset) {
-  Scene scene;
-  scene.focus = {5, 1, 0.9};
-  const CameraRig following = test_rig();  // offset (0.6, -3.26, 0.8), hpr (101, -6.5, 0)
-  const Camera camera = camera_for(following, scene);
-  EXPECT_DOUBLE_EQ(camera.xyz[0], 5.6);
-  EXPECT_DOUBLE_EQ(camera.xyz[1], 1 - 3.26);
-  EXPECT_DOUBLE_EQ(camera.xyz[2], 1.7);
-  EXPECT_EQ(camera.hpr, following.hpr);
-  const CameraRig fixed{false, {1, 2, 3}, {10, -20, 0}};
-  EXPECT_EQ(camera_for(fixed, scene).xyz, (Vec3{1, 2, 3}));
-}
-
 TEST(Renderer, MissingTextureIsAnEnvironmentErrorNamingTheFile) {
   TemporaryDirectory directory;
   RenderOptions options = small_options();

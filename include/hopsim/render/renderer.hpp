@@ -1,6 +1,7 @@
-// Draws a Scene the way ODE's drawstuff does: a sky dome with clouds, a
-// tiled ground whose texture is fixed to the world, one directional light,
-// smooth-shaded shapes and their dark shadows flattened onto the ground.
+// Draws a Scene the way ODE's drawstuff does, in OpenGL passes: the sky dome
+// (cached per camera orientation), the tiled ground fading into haze, the
+// shapes' dark shadows flattened onto the ground, then the lit, smooth-shaded
+// shapes. The geometry comes from camera, shape_mesh and sky_and_ground.
 // Knows nothing of ODE or of robots; pixels come back as RGB8 rows.
 #pragma once
 
@@ -10,21 +11,11 @@
 #include <string>
 #include <vector>
 
+#include "hopsim/render/camera.hpp"
 #include "hopsim/render/offscreen_context.hpp"
 #include "hopsim/render/scene.hpp"
 
 namespace hopsim {
-
-// Where the camera is, as a robot file states it (render.camera_offset and
-// render.camera_hpr): the renderer holds no robot's framing of its own.
-struct CameraRig {
-  bool follow = true;  // true: xyz is an offset from Scene::focus; false: absolute
-  Vec3 xyz = Vec3::Zero();  // m, offset from the focus (follow) or world position (fixed)
-  Vec3 hpr = Vec3::Zero();  // deg, drawstuff heading/pitch/roll (absolute in both modes)
-};
-
-// The camera for one frame: a following rig sits at focus + offset.
-Camera camera_for(const CameraRig& rig, const Scene& scene);
 
 struct RenderOptions {
   int width = 640;           // px
@@ -33,25 +24,6 @@ struct RenderOptions {
   bool shadows = true;       // false: no shadows (drawstuff -noshadows)
   std::string textures_dir;  // holds ground.png and sky.png; empty: the source tree's textures/
 };
-
-// Pixel coordinates of a projected point: x to the right, y down, origin at
-// the top-left corner of the image; pixel (i, j) covers [i, i+1) x [j, j+1).
-struct PixelPoint {
-  double x = 0;      // px
-  double y = 0;      // px
-  double depth = 0;  // m, distance in front of the camera along its view axis
-};
-
-// Projects a world point with the same camera model the renderer draws
-// with. Empty if the point is behind the camera or outside the near/far range.
-std::optional<PixelPoint> project_to_pixel(const Camera& camera, int width, int height,
-                                           const Vec3& world_point);
-
-// Where a world point's shadow falls on the ground (z = 0), along the light.
-Vec3 shadow_on_ground(const Vec3& world_point);
-
-// The texture directory used when RenderOptions::textures_dir is empty.
-std::string default_textures_dir();
 
 class Renderer {
  public:
