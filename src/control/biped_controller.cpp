@@ -9,7 +9,7 @@ namespace hopsim {
 BipedController::BipedController(const RobotSpec& spec, const MotionCommand& command)
     : spec_(spec), command_(command) {}
 
-Command BipedController::update(const Estimate& e) {
+ControllerOutput BipedController::update(const Estimate& e) {
   const ControllerSpec& gains = spec_.controller;
   const SliderSpec& slider = spec_.slider;
   legs_.update(e.legs[0].phase, e.legs[1].phase);
@@ -17,18 +17,19 @@ Command BipedController::update(const Estimate& e) {
   const LegEstimate& a = e.legs[active];
   const LegEstimate& r = e.legs[resting];
 
-  Command command;
-  command.leg_state = legs_.state_number();
-  command.velocity_desired = command_.desired_velocity(e.position, gains.max_speed);
-  const double v = e.velocity[0], v_des = command.velocity_desired[0];
-  LegCommand& out = command.legs[active];
+  ControllerOutput output;
+  ControllerTrace& trace = output.trace;
+  trace.leg_state = legs_.state_number();
+  trace.velocity_desired = command_.desired_velocity(e.position, gains.max_speed);
+  const double v = e.velocity[0], v_des = trace.velocity_desired[0];
+  LegCommand& out = output.command.legs[active];
   if (legs_.active_in_stance()) {
     // Medium limit: the stance leg cannot shorten enough for the retracted
     // resting foot to reach the ground.
     out.slider_lower_stop = slider.middle_stop;
     out.slider_force = active_stance_slider_force(a.slider_position, a.slider_velocity, gains.ks,
                                                   slider.upper_stop, gains.extension_force);
-    out.hip_angle_desired[kAxisY] = a.hip_angle[kAxisY];
+    trace.legs[active].hip_angle_desired[kAxisY] = a.hip_angle[kAxisY];
     out.hip_torque[kAxisY] =
         stance_attitude_torque(e.angles.pitch, e.angle_rates[1], v, gains.k3, gains.k4, gains.k5);
   } else {
@@ -40,21 +41,21 @@ Command BipedController::update(const Estimate& e) {
     const double p = foot_placement(a.ground_time / 2, v, v_des, gains.k6);
     const double max_angle = spec_.leg.angle_limit_deg * std::numbers::pi / 180;
     const double target = touchdown_leg_angle(p, spec_.placement_radius(), e.angles.pitch, max_angle);
-    out.hip_angle_desired[kAxisY] = target;
+    trace.legs[active].hip_angle_desired[kAxisY] = target;
     out.hip_torque[kAxisY] = leg_servo_torque(a.hip_angle[kAxisY], target, a.hip_rate[kAxisY], gains.k1, gains.k2);
-    command.foot_placement[0] = p;
+    trace.foot_placement[0] = p;
   }
 
   // Resting leg (eq. 4.1-4.3): retracted, mirroring the active leg's angle.
   // The target is -theta_active each step (the reference negated its own
   // previous target in state 1, flipping it every step).
-  LegCommand& rest = command.legs[resting];
+  LegCommand& rest = output.command.legs[resting];
   rest.slider_lower_stop = slider.lower_stop;
   rest.slider_force = gains.retraction_force;
   const double mirrored = -a.hip_angle[kAxisY];
-  rest.hip_angle_desired[kAxisY] = mirrored;
+  trace.legs[resting].hip_angle_desired[kAxisY] = mirrored;
   rest.hip_torque[kAxisY] = leg_servo_torque(r.hip_angle[kAxisY], mirrored, r.hip_rate[kAxisY], gains.k1, gains.k2);
-  return command;
+  return output;
 }
 
 SummaryCounts BipedController::summary_counts() const {

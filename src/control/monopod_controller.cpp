@@ -9,18 +9,19 @@ namespace hopsim {
 MonopodController::MonopodController(const RobotSpec& spec, const MotionCommand& command)
     : spec_(spec), command_(command) {}
 
-Command MonopodController::update(const Estimate& e) {
+ControllerOutput MonopodController::update(const Estimate& e) {
   const ControllerSpec& gains = spec_.controller;
   const LegEstimate& leg = e.legs[0];
-  Command command;
-  command.velocity_desired = command_.desired_velocity(e.position, gains.max_speed);
+  ControllerOutput output;
+  ControllerTrace& trace = output.trace;
+  trace.velocity_desired = command_.desired_velocity(e.position, gains.max_speed);
 
   // In 3D the laws run in the heading frame, where the hip axes point: the
   // monopod cannot servo yaw, and world-frame placement on a yawed body
   // feeds the yaw back until it falls (every 3D run within 200 s).
   const double yaw = spec_.dim == 3 ? e.angles.yaw : 0.0;
   const Vec2 v = rotate_about_z(e.velocity.head<2>(), -yaw);
-  const Vec2 v_des = rotate_about_z(command.velocity_desired, -yaw);
+  const Vec2 v_des = rotate_about_z(trace.velocity_desired, -yaw);
 
   // Per hip axis: the body angle it balances, and the velocity it controls.
   // About x the reference's convention uses roll and -v_y, and so -v_y_des
@@ -33,18 +34,19 @@ Command MonopodController::update(const Estimate& e) {
       {e.angles.roll, e.angle_rates[0], -v[1], -v_des[1]},
   }};
   const double max_angle = spec_.leg.angle_limit_deg * std::numbers::pi / 180;
-  LegCommand& out = command.legs[0];
+  LegCommand& out = output.command.legs[0];
+  LegTrace& out_trace = trace.legs[0];
   const int axis_count = spec_.dim == 3 ? 2 : 1;
   for (int i = 0; i < axis_count; ++i) {
     const Axis& a = axes[i];
     if (leg.phase == Phase::Sky) {
       double p = foot_placement(leg.ground_time, a.velocity, a.velocity_desired, gains.k6);
       double target = touchdown_leg_angle(p, spec_.placement_radius(), a.body_angle, max_angle);
-      out.hip_angle_desired[i] = target;
+      out_trace.hip_angle_desired[i] = target;
       out.hip_torque[i] = leg_servo_torque(leg.hip_angle[i], target, leg.hip_rate[i], gains.k1, gains.k2);
-      command.foot_placement[i] = i == kAxisY ? p : -p;
+      trace.foot_placement[i] = i == kAxisY ? p : -p;
     } else {
-      out.hip_angle_desired[i] = leg.hip_angle[i];
+      out_trace.hip_angle_desired[i] = leg.hip_angle[i];
       out.hip_torque[i] =
           stance_attitude_torque(a.body_angle, a.body_rate, a.velocity, gains.k3, gains.k4, gains.k5);
     }
@@ -52,7 +54,7 @@ Command MonopodController::update(const Estimate& e) {
   out.slider_force = monopod_thrust(leg.phase, leg.slider_position, leg.slider_velocity, gains.ks,
                                     gains.thrust_offset);
   out.slider_lower_stop = spec_.slider.lower_stop;
-  return command;
+  return output;
 }
 
 }  // namespace hopsim

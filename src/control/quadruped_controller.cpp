@@ -29,7 +29,7 @@ QuadrupedController::QuadrupedController(const RobotSpec& spec, const MotionComm
                      "\": in 2D every hip lies on y = 0, so it is the same as --gait trot; use trot");
 }
 
-Command QuadrupedController::update(const Estimate& e) {
+ControllerOutput QuadrupedController::update(const Estimate& e) {
   // A pair stands when either of its feet does: its touchdown is one event.
   for (VirtualLeg& pair : pairs_) {
     const Phase before = pair.phase;
@@ -42,24 +42,24 @@ Command QuadrupedController::update(const Estimate& e) {
   const VirtualLeg& active = pairs_[machine_.active_leg()];
   const VirtualLeg& resting = pairs_[machine_.resting_leg()];
 
-  Command command;
-  command.leg_state = machine_.state_number();
-  command.velocity_desired = command_.desired_velocity(e.position, spec_.controller.max_speed);
+  ControllerOutput output;
+  output.trace.leg_state = machine_.state_number();
+  output.trace.velocity_desired = command_.desired_velocity(e.position, spec_.controller.max_speed);
   // Laws run in the heading frame: the feet go where the body faces.
   Frame f;
   const double yaw = spec_.dim == 3 ? e.angles.yaw : 0.0;
   f.velocity = rotate_about_z(e.velocity.head<2>(), -yaw);
-  f.velocity_desired = rotate_about_z(command.velocity_desired, -yaw);
+  f.velocity_desired = rotate_about_z(output.trace.velocity_desired, -yaw);
   f.max_angle = spec_.leg.angle_limit_deg * std::numbers::pi / 180;
   if (machine_.active_in_stance())
-    stand(e, f, active, command);
+    stand(e, f, active, output);
   else
-    fly(e, f, active, command);
-  rest(e, active, resting, command);
-  return command;
+    fly(e, f, active, output);
+  rest(e, active, resting, output);
+  return output;
 }
 
-void QuadrupedController::fly(const Estimate& e, const Frame& f, const VirtualLeg& pair, Command& out) const {
+void QuadrupedController::fly(const Estimate& e, const Frame& f, const VirtualLeg& pair, ControllerOutput& out) const {
   const ControllerSpec& gains = spec_.controller;
   const double r = spec_.placement_radius();
   // Eq. 5.9/5.10 with the pair's own last stance time (SPEC 5 change (b)).
@@ -76,12 +76,12 @@ void QuadrupedController::fly(const Estimate& e, const Frame& f, const VirtualLe
                        ? hip_target_for_world_angle(world_leg_angle_about_x(q[1], r), e.angles.roll, f.max_angle)
                        : 0.0;
   const Vec2 p_world = rotate_about_z(p, spec_.dim == 3 ? e.angles.yaw : 0.0);
-  out.foot_placement = {p_world[0], p_world[1]};
+  out.trace.foot_placement = {p_world[0], p_world[1]};
   for (int i = 0; i < 2; ++i) {
     const int leg = pair.legs[i];
     const LegEstimate& in = e.legs[leg];
-    LegCommand& c = out.legs[leg];
-    servo_leg(in, target, c);
+    LegCommand& c = out.command.legs[leg];
+    servo_leg(in, target, c, out.trace.legs[leg]);
     c.slider_lower_stop = spec_.slider.lower_stop;
     // Capped: the unloaded 0.35 kg slider needs little force to extend, and
     // the full ks*(l_s + max) slams it into its stop (at 5 ms steps it
@@ -92,7 +92,8 @@ void QuadrupedController::fly(const Estimate& e, const Frame& f, const VirtualLe
   }
 }
 
-void QuadrupedController::stand(const Estimate& e, const Frame& f, const VirtualLeg& pair, Command& out) const {
+void QuadrupedController::stand(const Estimate& e, const Frame& f, const VirtualLeg& pair,
+                                ControllerOutput& out) const {
   const ControllerSpec& gains = spec_.controller;
   const double r = spec_.placement_radius();
   // Eq. 5.15/5.16, the full torque on each standing leg (SPEC 5 change (c));
@@ -133,14 +134,15 @@ void QuadrupedController::stand(const Estimate& e, const Frame& f, const Virtual
   for (int i = 0; i < 2; ++i) {
     const int leg = pair.legs[i];
     const LegEstimate& in = e.legs[leg];
-    LegCommand& c = out.legs[leg];
-    c.hip_angle_desired = in.hip_angle;
+    LegCommand& c = out.command.legs[leg];
+    LegTrace& t = out.trace.legs[leg];
+    t.hip_angle_desired = in.hip_angle;
     c.hip_torque = torque[i];
     if (!in.raw_contact && in.phase != Phase::Ground) {
       // This foot is not (yet, or no longer) down while its partner is: the
       // stance torques would swing it freely (in the pace, by 10 degrees in
       // one step before it lands), so it keeps its partner's hip angles.
-      servo_leg(in, e.legs[pair.legs[1 - i]].hip_angle, c);
+      servo_leg(in, e.legs[pair.legs[1 - i]].hip_angle, c, t);
     }
     // Medium limit: the standing legs never get short enough for the
     // retracted resting feet to reach the ground.
@@ -150,7 +152,7 @@ void QuadrupedController::stand(const Estimate& e, const Frame& f, const Virtual
 }
 
 void QuadrupedController::rest(const Estimate& e, const VirtualLeg& active, const VirtualLeg& resting,
-                               Command& out) const {
+                               ControllerOutput& out) const {
   const ControllerSpec& gains = spec_.controller;
   // Eq. 5.6-5.8 per axis: both resting legs mirror the active pair's mean
   // hip angle (body frame), retracted.
@@ -159,16 +161,17 @@ void QuadrupedController::rest(const Estimate& e, const VirtualLeg& active, cons
     mirrored[axis] = -(e.legs[active.legs[0]].hip_angle[axis] + e.legs[active.legs[1]].hip_angle[axis]) / 2;
   for (int leg : resting.legs) {
     const LegEstimate& in = e.legs[leg];
-    LegCommand& c = out.legs[leg];
-    servo_leg(in, mirrored, c);
+    LegCommand& c = out.command.legs[leg];
+    servo_leg(in, mirrored, c, out.trace.legs[leg]);
     c.slider_lower_stop = spec_.slider.lower_stop;
     c.slider_force = gains.retraction_force;
   }
 }
 
-void QuadrupedController::servo_leg(const LegEstimate& in, const AxisPair& target, LegCommand& out) const {
+void QuadrupedController::servo_leg(const LegEstimate& in, const AxisPair& target, LegCommand& out,
+                                    LegTrace& trace) const {
   for (int axis = 0; axis < axis_count_; ++axis) {
-    out.hip_angle_desired[axis] = target[axis];
+    trace.hip_angle_desired[axis] = target[axis];
     out.hip_torque[axis] = leg_servo_torque(in.hip_angle[axis], target[axis], in.hip_rate[axis],
                                             spec_.controller.k1, spec_.controller.k2);
   }

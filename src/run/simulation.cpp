@@ -29,13 +29,13 @@ bool Simulation::step(StepObserver* observer) {
   sensors_ = model_.read_sensors(t);
   const Estimate& e = estimator_.update(sensors_);
   check_fall(e);
-  command_ = fall_.fell ? Command{} : controller_->update(e);
+  output_ = fall_.fell ? ControllerOutput{} : controller_->update(e);
   if (observer) observer->on_step(*this);
   if (fall_.fell) {
     dJointGroupEmpty(model_.contact_group());
     return false;
   }
-  model_.apply(command_);
+  model_.apply(output_.command);
   model_.step();
   ++steps_;
   return true;

@@ -56,12 +56,12 @@ std::vector<TelemetryColumn> telemetry_columns(int leg_count) {
         [a](const StepView& v) { return v.estimate.angle_rates[a]; });
   for (int a = 0; a < 2; ++a) {
     add(c, std::string("v_des_") + axes[a], "m/s", "desired velocity",
-        [a](const StepView& v) { return v.command.velocity_desired[a]; });
+        [a](const StepView& v) { return v.trace.velocity_desired[a]; });
     add(c, std::string("p_des_") + axes[a], "m", "desired contact position (flight)",
-        [a](const StepView& v) { return v.command.foot_placement[a]; });
+        [a](const StepView& v) { return v.trace.foot_placement[a]; });
   }
   add(c, "leg_state", "", "leg-state machine state (1-4; 0 for the monopod)",
-      [](const StepView& v) { return static_cast<double>(v.command.leg_state); });
+      [](const StepView& v) { return static_cast<double>(v.trace.leg_state); });
   for (int i = 0; i < leg_count; ++i) {
     std::string leg = "leg" + std::to_string(i + 1);
     std::string slider = "slider" + std::to_string(i + 1);
@@ -74,7 +74,7 @@ std::vector<TelemetryColumn> telemetry_columns(int leg_count) {
       add(c, leg + "_rate_" + suffix, "rad/s", "hip rate about " + suffix + " (filtered)",
           [i, a](const StepView& v) { return v.estimate.legs[i].hip_rate[a]; });
       add(c, leg + "_angle_des_" + suffix, "rad", "desired hip angle about " + suffix,
-          [i, a](const StepView& v) { return v.command.legs[i].hip_angle_desired[a]; });
+          [i, a](const StepView& v) { return v.trace.legs[i].hip_angle_desired[a]; });
       add(c, leg + "_torque_" + suffix, "N m", "hip torque about " + suffix,
           [i, a](const StepView& v) { return v.command.legs[i].hip_torque[a]; });
     }
@@ -117,7 +117,7 @@ TelemetryWriter::TelemetryWriter(std::FILE* out, int leg_count)
 
 void TelemetryWriter::on_step(const Simulation& sim) {
   const BodyPoses poses = sim.poses();
-  const StepView view{sim.sensors(), sim.estimate(), sim.command(), poses};
+  const StepView view{sim.sensors(), sim.estimate(), sim.command(), sim.trace(), poses};
   row_.clear();
   for (size_t i = 0; i < columns_.size(); ++i) {
     if (i) row_ += ',';

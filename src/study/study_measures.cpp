@@ -56,7 +56,7 @@ StudyMeasures::StudyMeasures(const RobotSpec& spec, double window_start_s)
 
 void StudyMeasures::on_step(const Simulation& sim) {
   const Estimate& e = sim.estimate();
-  const Command& command = sim.command();
+  const ControllerTrace& trace = sim.trace();
   const double t = e.time;
   const int axis_count = spec_.dim == 3 ? 2 : 1;
   BodyPoses poses;
@@ -86,7 +86,7 @@ void StudyMeasures::on_step(const Simulation& sim) {
     if (foot.in_flight && !foot.settled) {
       double error = 0;
       for (int a = 0; a < axis_count; ++a)
-        error = std::max(error, std::abs(leg.hip_angle[a] - command.legs[i].hip_angle_desired[a]));
+        error = std::max(error, std::abs(leg.hip_angle[a] - trace.legs[i].hip_angle_desired[a]));
       if (error < kSettleBandRad) {
         foot.settled = true;
         if (foot.liftoff_t >= window_start_ - 1e-9) settle_times_.push_back(t - foot.liftoff_t);

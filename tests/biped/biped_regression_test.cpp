@@ -81,7 +81,7 @@ TEST(Biped, StiffReferenceWorldNeedsTheRaisedStanceGain) {
 class GaitWatcher final : public StepObserver {
  public:
   void on_step(const Simulation& sim) override {
-    const int state = sim.command().leg_state;
+    const int state = sim.trace().leg_state;
     if (state == 0) return;  // fallen: no command
     if (last_state_ != 0 && state != last_state_) {
       ++transitions;

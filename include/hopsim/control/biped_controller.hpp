@@ -13,7 +13,7 @@ namespace hopsim {
 class BipedController final : public Controller {
  public:
   BipedController(const RobotSpec& spec, const MotionCommand& command);
-  Command update(const Estimate& estimate) override;
+  ControllerOutput update(const Estimate& estimate) override;
   // stance_count_leg1, stance_count_leg2: stances of each leg, from the state machine.
   SummaryCounts summary_counts() const override;
 

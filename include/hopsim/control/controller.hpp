@@ -1,6 +1,7 @@
-// A controller turns the estimate and the motion command into a Command.
-// The laws it uses are pure; what a controller keeps between steps (a leg
-// state, say) is its own, per run.
+// A controller turns the estimate and the motion command into a Command
+// (actuation, which the model applies) and a ControllerTrace (its targets and
+// states, which observers read). The laws it uses are pure; what a controller
+// keeps between steps (a leg state, say) is its own, per run.
 #pragma once
 
 #include <memory>
@@ -27,10 +28,17 @@ struct MotionCommand {
 // Extra named counts a controller adds to the run summary (e.g. stances per leg).
 using SummaryCounts = std::vector<std::pair<std::string, long>>;
 
+// One step's decision: both parts start zeroed, so what a controller leaves
+// unset is 0.
+struct ControllerOutput {
+  Command command;
+  ControllerTrace trace;
+};
+
 class Controller {
  public:
   virtual ~Controller() = default;
-  virtual Command update(const Estimate& estimate) = 0;
+  virtual ControllerOutput update(const Estimate& estimate) = 0;
   virtual SummaryCounts summary_counts() const { return {}; }
 };
 

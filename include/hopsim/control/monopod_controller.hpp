@@ -10,7 +10,7 @@ namespace hopsim {
 class MonopodController final : public Controller {
  public:
   MonopodController(const RobotSpec& spec, const MotionCommand& command);
-  Command update(const Estimate& estimate) override;
+  ControllerOutput update(const Estimate& estimate) override;
 
  private:
   const RobotSpec& spec_;

@@ -22,7 +22,7 @@ class QuadrupedController final : public Controller {
   // Throws InputError for a gait the robot's geometry cannot tell apart
   // (pace in 2D, where every hip lies on one line: it is a trot).
   QuadrupedController(const RobotSpec& spec, const MotionCommand& command, const Gait& gait);
-  Command update(const Estimate& estimate) override;
+  ControllerOutput update(const Estimate& estimate) override;
   // stance_count_pair1, stance_count_pair2: stances of each virtual leg.
   SummaryCounts summary_counts() const override;
 
@@ -38,11 +38,11 @@ class QuadrupedController final : public Controller {
     Vec2 velocity = Vec2::Zero(), velocity_desired = Vec2::Zero();  // m/s, heading frame (x forward)
     double max_angle = 0;                 // rad, hip stops
   };
-  void fly(const Estimate& e, const Frame& f, const VirtualLeg& pair, Command& out) const;
-  void stand(const Estimate& e, const Frame& f, const VirtualLeg& pair, Command& out) const;
-  void rest(const Estimate& e, const VirtualLeg& active, const VirtualLeg& resting, Command& out) const;
-  // The flight servo (eq. 2.3) of one leg to hip angles, on each hip axis.
-  void servo_leg(const LegEstimate& in, const AxisPair& target, LegCommand& out) const;
+  void fly(const Estimate& e, const Frame& f, const VirtualLeg& pair, ControllerOutput& out) const;
+  void stand(const Estimate& e, const Frame& f, const VirtualLeg& pair, ControllerOutput& out) const;
+  void rest(const Estimate& e, const VirtualLeg& active, const VirtualLeg& resting, ControllerOutput& out) const;
+  // The flight servo (eq. 2.3) of one leg to hip angles, on each hip axis; the targets go to the trace.
+  void servo_leg(const LegEstimate& in, const AxisPair& target, LegCommand& out, LegTrace& trace) const;
 
   const RobotSpec& spec_;
   MotionCommand command_;

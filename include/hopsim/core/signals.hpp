@@ -1,6 +1,7 @@
 // The plain structs that flow through one step (ARCHITECTURE: one step, as
 // data): what the model senses, what the estimator infers, what the
-// controller commands. Fixed-size, so a step allocates nothing.
+// controller commands (and the trace of why). Fixed-size, so a step
+// allocates nothing.
 #pragma once
 
 #include <array>
@@ -57,18 +58,28 @@ struct Estimate {
   std::array<LegEstimate, kMaxLegs> legs{};
 };
 
+// What the model applies: actuation only.
 struct LegCommand {
   AxisPair hip_torque{};         // N m, added at the hip (leg relative to body)
-  AxisPair hip_angle_desired{};  // rad, the flight servo's target (telemetry)
   double slider_force = 0;       // N, positive lengthens the leg
   double slider_lower_stop = 0;  // m, the slider joint's lower stop this step
 };
 
 struct Command {
   std::array<LegCommand, kMaxLegs> legs{};
+};
+
+// Why the controller chose its command: targets and states that telemetry
+// and studies read. The model never sees it.
+struct LegTrace {
+  AxisPair hip_angle_desired{};  // rad, the flight servo's target
+};
+
+struct ControllerTrace {
+  std::array<LegTrace, kMaxLegs> legs{};
   Vec2 velocity_desired = Vec2::Zero();  // m/s, (x, y)
   Vec2 foot_placement = Vec2::Zero();    // m, desired contact position p_des (x, y)
-  int leg_state = 0;                         // biped/quadruped state 1..4; 0 for the monopod
+  int leg_state = 0;                     // biped/quadruped state 1..4; 0 for the monopod
 };
 
 }  // namespace hopsim

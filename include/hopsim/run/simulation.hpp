@@ -20,7 +20,8 @@ struct FallInfo {
 
 class Simulation;
 
-// Sees each step's state at time t: sensed, estimated and commanded, poses at t.
+// Sees each step's state at time t: sensed, estimated, commanded (and the
+// controller's trace), poses at t.
 class StepObserver {
  public:
   virtual ~StepObserver() = default;
@@ -42,7 +43,8 @@ class Simulation {
   const RobotSpec& spec() const { return spec_; }
   const Sensors& sensors() const { return sensors_; }
   const Estimate& estimate() const { return estimator_.estimate(); }
-  const Command& command() const { return command_; }
+  const Command& command() const { return output_.command; }
+  const ControllerTrace& trace() const { return output_.trace; }
   BodyPoses poses() const { return model_.poses(); }
   const FallInfo& fall() const { return fall_; }
   const Controller& controller() const { return *controller_; }
@@ -56,7 +58,7 @@ class Simulation {
   Estimator estimator_;
   std::unique_ptr<Controller> controller_;
   Sensors sensors_;
-  Command command_;
+  ControllerOutput output_;
   FallInfo fall_;
   long steps_ = 0;
 };

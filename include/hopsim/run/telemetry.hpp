@@ -17,6 +17,7 @@ struct StepView {
   const Sensors& sensors;
   const Estimate& estimate;
   const Command& command;
+  const ControllerTrace& trace;
   const BodyPoses& poses;
 };
 

@@ -183,21 +183,21 @@ struct HalfLandedPair {
 
 TEST(QuadrupedController, AFootNotYetDownKeepsItsPartnersAngleInsteadOfTheStanceTorque) {
   HalfLandedPair pair;
-  const Command stance = pair.controller->update(pair.estimate);
-  ASSERT_EQ(stance.leg_state, 2);  // the pair stands: either foot is enough
+  const ControllerOutput stance = pair.controller->update(pair.estimate);
+  ASSERT_EQ(stance.trace.leg_state, 2);  // the pair stands: either foot is enough
   const ControllerSpec& gains = pair.spec.controller;
   const LegEstimate& partner = pair.estimate.legs[0];
   const LegEstimate& landing = pair.estimate.legs[1];
   for (int axis : {kAxisY, kAxisX}) {
-    EXPECT_DOUBLE_EQ(stance.legs[1].hip_angle_desired[axis], partner.hip_angle[axis]);
-    EXPECT_DOUBLE_EQ(stance.legs[1].hip_torque[axis],
+    EXPECT_DOUBLE_EQ(stance.trace.legs[1].hip_angle_desired[axis], partner.hip_angle[axis]);
+    EXPECT_DOUBLE_EQ(stance.command.legs[1].hip_torque[axis],
                      leg_servo_torque(landing.hip_angle[axis], partner.hip_angle[axis], landing.hip_rate[axis],
                                       gains.k1, gains.k2));
   }
   // Once it is down too, both legs take the stance torques.
   pair.estimate.legs[1].raw_contact = true;
   pair.estimate.legs[1].phase = Phase::Ground;
-  const Command both = pair.controller->update(pair.estimate);
+  const Command both = pair.controller->update(pair.estimate).command;
   EXPECT_NE(both.legs[1].hip_torque[kAxisX],
             leg_servo_torque(landing.hip_angle[kAxisX], partner.hip_angle[kAxisX], landing.hip_rate[kAxisX],
                              gains.k1, gains.k2));

@@ -1,0 +1,36 @@
+// The biped controller on hand-made estimates: the leg state and each leg's
+// target go to the trace; the resting leg's command mirrors the active leg.
+#include "hopsim/control/biped_controller.hpp"
+
+#include <gtest/gtest.h>
+
+#include "hopsim/control/raibert_laws.hpp"
+#include "test_support.hpp"
+
+namespace hopsim {
+namespace {
+
+TEST(BipedController, TheTraceCarriesTheLegStateAndTheRestingLegsMirroredTarget) {
+  const RobotSpec spec = test::shipped_robot("biped.toml");
+  MotionCommand command;
+  command.velocity = {1.0, 0};
+  BipedController controller(spec, command);
+  Estimate e;
+  e.leg_count = 2;
+  e.legs[0].phase = Phase::Ground;  // leg 1 lands: state 1 -> 2
+  e.legs[0].hip_angle = {0.2, 0};
+  e.legs[1].hip_angle = {-0.05, 0};
+  e.legs[1].hip_rate = {0.3, 0};
+  const ControllerOutput out = controller.update(e);
+  EXPECT_EQ(out.trace.leg_state, 2);
+  EXPECT_DOUBLE_EQ(out.trace.velocity_desired[0], 1.0);
+  EXPECT_DOUBLE_EQ(out.trace.legs[0].hip_angle_desired[kAxisY], 0.2);   // standing: its own angle
+  EXPECT_DOUBLE_EQ(out.trace.legs[1].hip_angle_desired[kAxisY], -0.2);  // resting: the mirror
+  const ControllerSpec& g = spec.controller;
+  EXPECT_DOUBLE_EQ(out.command.legs[1].hip_torque[kAxisY], leg_servo_torque(-0.05, -0.2, 0.3, g.k1, g.k2));
+  EXPECT_DOUBLE_EQ(out.command.legs[1].slider_force, g.retraction_force);
+  EXPECT_DOUBLE_EQ(out.command.legs[0].slider_lower_stop, spec.slider.middle_stop);
+}
+
+}  // namespace
+}  // namespace hopsim
