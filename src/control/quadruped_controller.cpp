@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
+#include <string>
 
 #include "hopsim/core/errors.hpp"
 #include "hopsim/control/raibert_laws.hpp"
@@ -10,19 +12,34 @@
 
 namespace hopsim {
 
+// Vectors of the horizontal plane (velocities, foot placements, hip points)
+// are Vec2; the hip laws stay per hip axis (AxisPair, loops over
+// axis_count_): each axis has its own body angle, sign convention and gains
+// (eq. 5.15/5.16 about y with pitch and v_x, about x with roll and -v_y), so
+// they do not form a vector.
+
 QuadrupedController::QuadrupedController(const RobotSpec& spec, const MotionCommand& command, const Gait& gait)
-    : spec_(spec),
-      command_(command),
-      gait_(gait),
-      axis_count_(spec.dim == 3 ? 2 : 1),
-      pairs_{VirtualLeg{{}, {}, Phase::Sky, GroundTimeMeter(spec.controller.ground_time)},
-             VirtualLeg{{}, {}, Phase::Sky, GroundTimeMeter(spec.controller.ground_time)}} {
-  for (int p = 0; p < 2; ++p) {
-    VirtualLeg& pair = pairs_[p];
-    pair.legs = gait.pairs[p];
-    pair.centre = pair_midpoint(spec.hips.at(pair.legs[0]), spec.hips.at(pair.legs[1]));
+    : spec_(spec), command_(command), gait_(gait), axis_count_(spec.dim == 3 ? 2 : 1) {
+  try {
+    validate_gait(gait, spec.leg_count());
+  } catch (const InputError& e) {
+    throw InputError(spec.source + ": " + e.what());
   }
-  // With every hip on y = 0 a pair on one side is a front+rear pair, as in
+  // The leg-state machine (thesis 4.1) alternates exactly two virtual legs:
+  // a gait of one group (a pronk) or of more than two needs another machine.
+  if (gait.groups.size() != 2)
+    throw InputError(spec.source + ": gait \"" + gait.name + "\": " + std::to_string(gait.groups.size()) +
+                     " groups of legs; the quadruped controller alternates exactly two");
+  for (size_t k = 0; k < virtual_legs_.size(); ++k) {
+    VirtualLeg& v = virtual_legs_[k];
+    v.group = gait.stance_order[k];
+    v.legs = gait.groups[v.group];
+    for (size_t i = 0; i < v.size(); ++i) v.hips[i] = spec.hips.at(v.legs[i]);
+    const std::span<const Vec2> hips(v.hips.data(), v.size());
+    v.centre = group_centre(hips);
+    for (size_t i = 0; i < v.size(); ++i) v.hip_offsets[i] = hip_offset_from_centre(hips, i);
+  }
+  // With every hip on y = 0 a group on one side is a front+rear pair, as in
   // the trot: a gait rocking about x cannot be told from it.
   if (spec.dim == 2 && gait.rocking_axis == Gait::RockingAxis::Roll)
     throw InputError(spec.source + ": gait \"" + gait.name +
@@ -30,17 +47,13 @@ QuadrupedController::QuadrupedController(const RobotSpec& spec, const MotionComm
 }
 
 ControllerOutput QuadrupedController::update(const Estimate& e) {
-  // A pair stands when either of its feet does: its touchdown is one event.
-  for (VirtualLeg& pair : pairs_) {
-    const Phase before = pair.phase;
-    const bool ground = e.legs[pair.legs[0]].phase == Phase::Ground || e.legs[pair.legs[1]].phase == Phase::Ground;
-    pair.phase = ground ? Phase::Ground : Phase::Sky;
-    const PhaseEdge edge{before == Phase::Sky && ground, before == Phase::Ground && !ground};
-    pair.ground_time.update(edge, e.time);
-  }
-  machine_.update(pairs_[0].phase, pairs_[1].phase);
-  const VirtualLeg& active = pairs_[machine_.active_leg()];
-  const VirtualLeg& resting = pairs_[machine_.resting_leg()];
+  if (e.virtual_leg_count != static_cast<int>(gait_.groups.size()))
+    throw std::invalid_argument("quadruped controller: the estimate tracks " + std::to_string(e.virtual_leg_count) +
+                                " virtual legs, gait \"" + gait_.name + "\" has " +
+                                std::to_string(gait_.groups.size()) + " groups");
+  machine_.update(e.virtual_legs[virtual_legs_[0].group].phase, e.virtual_legs[virtual_legs_[1].group].phase);
+  const VirtualLeg& active = virtual_legs_[machine_.active_leg()];
+  const VirtualLeg& resting = virtual_legs_[machine_.resting_leg()];
 
   ControllerOutput output;
   output.trace.leg_state = machine_.state_number();
@@ -59,26 +72,25 @@ ControllerOutput QuadrupedController::update(const Estimate& e) {
   return output;
 }
 
-void QuadrupedController::fly(const Estimate& e, const Frame& f, const VirtualLeg& pair, ControllerOutput& out) const {
+void QuadrupedController::fly(const Estimate& e, const Frame& f, const VirtualLeg& group,
+                              ControllerOutput& out) const {
   const ControllerSpec& gains = spec_.controller;
   const double r = spec_.placement_radius();
-  // Eq. 5.9/5.10 with the pair's own last stance time (SPEC 5 change (b)).
-  const double tg = pair.ground_time.ground_time();
-  const Vec2 p = {foot_placement(tg, f.velocity[0], f.velocity_desired[0], gains.k6),
-                  axis_count_ == 2 ? foot_placement(tg, f.velocity[1], f.velocity_desired[1], gains.k6) : 0.0};
-  // Each foot's offset from its own hip: the same for both legs, so the
-  // virtual foot (their midpoint) lands p from the virtual hip, or from the
-  // body centre when the gait centres its feet.
-  const Vec2 q = gait_.centre_feet ? Vec2{p[0] - pair.centre[0], p[1] - pair.centre[1]} : p;
+  // Eq. 5.9/5.10 with the group's own last stance time (SPEC 5 change (b)).
+  const double tg = e.virtual_legs[group.group].ground_time;
+  const Vec2 p = {foot_placement(tg, f.velocity.x(), f.velocity_desired.x(), gains.k6),
+                  axis_count_ == 2 ? foot_placement(tg, f.velocity.y(), f.velocity_desired.y(), gains.k6) : 0.0};
+  // Each foot's offset from its own hip: the same for every leg, so the
+  // virtual foot (their mean) lands p from the virtual hip, or from the body
+  // centre when the gait centres its feet.
+  const Vec2 q = gait_.centre_feet ? Vec2(p - group.centre) : p;
   AxisPair target{};
-  target[kAxisY] = hip_target_for_world_angle(world_leg_angle_about_y(q[0], r), e.angles.pitch, f.max_angle);
+  target[kAxisY] = hip_target_for_world_angle(world_leg_angle_about_y(q.x(), r), e.angles.pitch, f.max_angle);
   target[kAxisX] = axis_count_ == 2
-                       ? hip_target_for_world_angle(world_leg_angle_about_x(q[1], r), e.angles.roll, f.max_angle)
+                       ? hip_target_for_world_angle(world_leg_angle_about_x(q.y(), r), e.angles.roll, f.max_angle)
                        : 0.0;
-  const Vec2 p_world = rotate_about_z(p, spec_.dim == 3 ? e.angles.yaw : 0.0);
-  out.trace.foot_placement = {p_world[0], p_world[1]};
-  for (int i = 0; i < 2; ++i) {
-    const int leg = pair.legs[i];
+  out.trace.foot_placement = rotate_about_z(p, spec_.dim == 3 ? e.angles.yaw : 0.0);
+  for (int leg : group.legs) {
     const LegEstimate& in = e.legs[leg];
     LegCommand& c = out.command.legs[leg];
     servo_leg(in, target, c, out.trace.legs[leg]);
@@ -86,63 +98,69 @@ void QuadrupedController::fly(const Estimate& e, const Frame& f, const VirtualLe
     // Capped: the unloaded 0.35 kg slider needs little force to extend, and
     // the full ks*(l_s + max) slams it into its stop (at 5 ms steps it
     // overshoots and taps the ground at the apex).
-    c.slider_force = std::min(active_flight_slider_force(e.velocity[2], in.slider_position, gains.ks,
+    c.slider_force = std::min(active_flight_slider_force(e.velocity.z(), in.slider_position, gains.ks,
                                                          spec_.slider.upper_stop, gains.retraction_force),
                               gains.flight_force_limit);
   }
 }
 
-void QuadrupedController::stand(const Estimate& e, const Frame& f, const VirtualLeg& pair,
+void QuadrupedController::stand(const Estimate& e, const Frame& f, const VirtualLeg& group,
                                 ControllerOutput& out) const {
   const ControllerSpec& gains = spec_.controller;
   const double r = spec_.placement_radius();
+  const size_t n = group.size();
   // Eq. 5.15/5.16, the full torque on each standing leg (SPEC 5 change (c));
   // about x with roll and -v_y (SPEC 2's sign convention) and its own speed
   // gain k_x5 (k5 v is positive feedback; about x it only adds lateral drift).
   // About y it saturates at pitch_torque_limit: the rate term's answer to a
-  // landing impact is a ground force that yaws a pair standing off-centre.
+  // landing impact is a ground force that yaws a group standing off-centre.
   AxisPair attitude{};
   attitude[kAxisY] = std::clamp(
-      stance_attitude_torque(e.angles.pitch, e.angle_rates[1], f.velocity[0], gains.k3, gains.k4, gains.k5),
+      stance_attitude_torque(e.angles.pitch, e.angle_rates.y(), f.velocity.x(), gains.k3, gains.k4, gains.k5),
       -gains.pitch_torque_limit, gains.pitch_torque_limit);
   if (axis_count_ == 2)
-    attitude[kAxisX] = stance_attitude_torque(e.angles.roll, e.angle_rates[0], -f.velocity[1], gains.k3, gains.k4, gains.kx5);
-  std::array<AxisPair, 2> torque = {attitude, attitude};
-  std::array<double, 2> slider_force{};
-  for (int i = 0; i < 2; ++i) {
-    const LegEstimate& in = e.legs[pair.legs[i]];
+    attitude[kAxisX] =
+        stance_attitude_torque(e.angles.roll, e.angle_rates.x(), -f.velocity.y(), gains.k3, gains.k4, gains.kx5);
+  std::array<AxisPair, kMaxLegs> torque{};
+  std::array<double, kMaxLegs> slider_force{};
+  for (size_t i = 0; i < n; ++i) {
+    const LegEstimate& in = e.legs[group.legs[i]];
+    torque[i] = attitude;
     slider_force[i] = active_stance_slider_force(in.slider_position, in.slider_velocity, gains.ks,
                                                  spec_.slider.upper_stop, gains.extension_force);
     if (gait_.cancel_thrust_moment) {
-      const AxisPair feed_forward = thrust_moment_hip_torque(pair.centre, slider_force[i]);
+      const AxisPair feed_forward = thrust_moment_hip_torque(group.centre, slider_force[i]);
       for (int axis = 0; axis < axis_count_; ++axis) torque[i][axis] += feed_forward[axis];
     }
   }
   if (axis_count_ == 2) {
-    // Yaw (SPEC 5 change (e)): a pure couple of the two feet, spread by the
-    // hips' offsets from the pair's centre, gives the servo's moment minus the
-    // yaw the shared attitude forces of an off-centre pair make (the
-    // feed-forward bound needs; zero for a trot pair, centred on the body).
-    const std::array<Vec2, 2> hips = {spec_.hips[pair.legs[0]], spec_.hips[pair.legs[1]]};
-    const double moment = yaw_servo_moment(e.angles.yaw, e.angle_rates[2], gains.yaw_kp, gains.yaw_kd) -
-                          yaw_moment_of_hip_torques(hips, torque, r);
-    const Vec2 half = {(hips[0][0] - hips[1][0]) / 2, (hips[0][1] - hips[1][1]) / 2};
-    const std::array<AxisPair, 2> couple = yaw_couple_hip_torques(moment, half, r);
-    for (int i = 0; i < 2; ++i)
+    // Yaw (SPEC 5 change (e)): a pure couple of the standing feet, spread by
+    // the hips' offsets from the group's centre, gives the servo's moment
+    // minus the yaw the shared attitude forces of an off-centre group make
+    // (the feed-forward bound needs; zero for a trot pair, centred on the body).
+    const double moment = yaw_servo_moment(e.angles.yaw, e.angle_rates.z(), gains.yaw_kp, gains.yaw_kd) -
+                          yaw_moment_of_hip_torques({group.hips.data(), n}, {torque.data(), n}, r);
+    const std::array<AxisPair, kMaxLegs> couple = yaw_couple_hip_torques(moment, {group.hip_offsets.data(), n}, r);
+    for (size_t i = 0; i < n; ++i)
       for (int axis = 0; axis < 2; ++axis) torque[i][axis] += couple[i][axis];
   }
-  for (int i = 0; i < 2; ++i) {
-    const int leg = pair.legs[i];
+  for (size_t i = 0; i < n; ++i) {
+    const int leg = group.legs[i];
     const LegEstimate& in = e.legs[leg];
     LegCommand& c = out.command.legs[leg];
     LegTrace& t = out.trace.legs[leg];
     t.hip_angle_desired = in.hip_angle;
     c.hip_torque = torque[i];
-    if (!in.raw_contact && in.phase != Phase::Ground) {
-      // This foot is not (yet, or no longer) down while its partner is: the
+    if (!in.raw_contact && in.phase != Phase::Ground && n > 1) {
+      // This foot is not (yet, or no longer) down while the group stands: the
       // stance torques would swing it freely (in the pace, by 10 degrees in
-      // one step before it lands), so it keeps its partner's hip angles.
-      servo_leg(in, e.legs[pair.legs[1 - i]].hip_angle, c, t);
+      // one step before it lands), so it keeps its partners' mean hip angles
+      // (a pair's: its partner's).
+      std::array<int, kMaxLegs> partners{};
+      size_t count = 0;
+      for (int other : group.legs)
+        if (other != leg) partners[count++] = other;
+      servo_leg(in, mean_hip_angle(e, {partners.data(), count}), c, t);
     }
     // Medium limit: the standing legs never get short enough for the
     // retracted resting feet to reach the ground.
@@ -154,11 +172,11 @@ void QuadrupedController::stand(const Estimate& e, const Frame& f, const Virtual
 void QuadrupedController::rest(const Estimate& e, const VirtualLeg& active, const VirtualLeg& resting,
                                ControllerOutput& out) const {
   const ControllerSpec& gains = spec_.controller;
-  // Eq. 5.6-5.8 per axis: both resting legs mirror the active pair's mean
+  // Eq. 5.6-5.8 per axis: the resting legs mirror the active group's mean
   // hip angle (body frame), retracted.
+  const AxisPair active_mean = mean_hip_angle(e, active.legs);
   AxisPair mirrored{};
-  for (int axis = 0; axis < axis_count_; ++axis)
-    mirrored[axis] = -(e.legs[active.legs[0]].hip_angle[axis] + e.legs[active.legs[1]].hip_angle[axis]) / 2;
+  for (int axis = 0; axis < axis_count_; ++axis) mirrored[axis] = -active_mean[axis];
   for (int leg : resting.legs) {
     const LegEstimate& in = e.legs[leg];
     LegCommand& c = out.command.legs[leg];
@@ -166,6 +184,17 @@ void QuadrupedController::rest(const Estimate& e, const VirtualLeg& active, cons
     c.slider_lower_stop = spec_.slider.lower_stop;
     c.slider_force = gains.retraction_force;
   }
+}
+
+AxisPair QuadrupedController::mean_hip_angle(const Estimate& e, std::span<const int> legs) const {
+  AxisPair mean{};
+  for (int axis = 0; axis < axis_count_; ++axis) {
+    // Summed from the first leg (not from zero): for a pair exactly (a + b) / 2.
+    double sum = e.legs[legs.front()].hip_angle[axis];
+    for (size_t i = 1; i < legs.size(); ++i) sum += e.legs[legs[i]].hip_angle[axis];
+    mean[axis] = sum / static_cast<double>(legs.size());
+  }
+  return mean;
 }
 
 void QuadrupedController::servo_leg(const LegEstimate& in, const AxisPair& target, LegCommand& out,
@@ -178,7 +207,10 @@ void QuadrupedController::servo_leg(const LegEstimate& in, const AxisPair& targe
 }
 
 SummaryCounts QuadrupedController::summary_counts() const {
-  return {{"stance_count_pair1", machine_.stance_count(0)}, {"stance_count_pair2", machine_.stance_count(1)}};
+  // Per group of the gait (the machine's legs are the groups in stance order).
+  std::array<long, 2> stances{};
+  for (int k = 0; k < 2; ++k) stances[virtual_legs_[k].group] = machine_.stance_count(k);
+  return {{"stance_count_pair1", stances[0]}, {"stance_count_pair2", stances[1]}};
 }
 
 }  // namespace hopsim

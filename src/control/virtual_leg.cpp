@@ -5,8 +5,31 @@
 
 namespace hopsim {
 
-Vec2 pair_midpoint(const Vec2& hip_a, const Vec2& hip_b) {
-  return {(hip_a[0] + hip_b[0]) / 2, (hip_a[1] + hip_b[1]) / 2};
+namespace {
+// The z component of a x b for vectors of the horizontal plane (Eigen's
+// cross() takes 3-vectors only).
+double cross_z(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+// a turned by +90 degrees about z.
+Vec2 perpendicular(const Vec2& a) { return {-a.y(), a.x()}; }
+}  // namespace
+
+Vec2 group_centre(std::span<const Vec2> hips) {
+  // Summed from the first hip (not from zero): for a pair exactly (a + b) / 2.
+  Vec2 sum = hips.front();
+  for (size_t i = 1; i < hips.size(); ++i) sum += hips[i];
+  return sum / static_cast<double>(hips.size());
+}
+
+Vec2 hip_offset_from_centre(std::span<const Vec2> hips, size_t i) {
+  if (hips.size() < 2) return Vec2::Zero();
+  // Summed from the first difference (not from zero), so a pair's offset is
+  // exactly (a - b) / 2, signed zeros included.
+  const size_t first = i == 0 ? 1 : 0;
+  Vec2 sum = hips[i] - hips[first];
+  for (size_t j = first + 1; j < hips.size(); ++j)
+    if (j != i) sum += hips[i] - hips[j];
+  return sum / static_cast<double>(hips.size());
 }
 
 double world_leg_angle_about_y(double foot_x, double radius) {
@@ -27,35 +50,36 @@ Vec2 foot_force_from_hip_torque(const AxisPair& hip_torque, double radius) {
 
 AxisPair hip_torque_for_foot_force(const Vec2& force, double radius) {
   AxisPair torque{};
-  torque[kAxisY] = force[0] * radius;
-  torque[kAxisX] = -force[1] * radius;
+  torque[kAxisY] = force.x() * radius;
+  torque[kAxisX] = -force.y() * radius;
   return torque;
 }
 
-std::array<AxisPair, 2> yaw_couple_hip_torques(double yaw_moment, const Vec2& offset_a, double radius) {
-  const double d2 = offset_a[0] * offset_a[0] + offset_a[1] * offset_a[1];
-  if (d2 <= 0) return {};
-  // Each foot carries half the moment: d x F = M/2 with F perpendicular to d.
-  const double scale = yaw_moment / (2 * d2);
-  const Vec2 force_a = {-offset_a[1] * scale, offset_a[0] * scale};
-  const Vec2 force_b = {-force_a[0], -force_a[1]};
-  return {hip_torque_for_foot_force(force_a, radius), hip_torque_for_foot_force(force_b, radius)};
+std::array<AxisPair, kMaxLegs> yaw_couple_hip_torques(double yaw_moment, std::span<const Vec2> offsets,
+                                                      double radius) {
+  double spread = 0;  // sum |d_i|^2
+  for (const Vec2& d : offsets) spread += d.squaredNorm();
+  std::array<AxisPair, kMaxLegs> torques{};
+  if (spread <= 0) return torques;
+  // d_i x F_i = M |d_i|^2 / spread with F_i perpendicular to d_i.
+  const double scale = yaw_moment / spread;
+  for (size_t i = 0; i < offsets.size(); ++i)
+    torques[i] = hip_torque_for_foot_force(perpendicular(offsets[i]) * scale, radius);
+  return torques;
 }
 
-double yaw_moment_of_hip_torques(const std::array<Vec2, 2>& points,
-                                 const std::array<AxisPair, 2>& hip_torques, double radius) {
+double yaw_moment_of_hip_torques(std::span<const Vec2> points, std::span<const AxisPair> hip_torques,
+                                 double radius) {
   double moment = 0;
-  for (int i = 0; i < 2; ++i) {
-    const Vec2 f = foot_force_from_hip_torque(hip_torques[i], radius);
-    moment += points[i][0] * f[1] - points[i][1] * f[0];
-  }
+  for (size_t i = 0; i < points.size(); ++i)
+    moment += cross_z(points[i], foot_force_from_hip_torque(hip_torques[i], radius));
   return moment;
 }
 
-AxisPair thrust_moment_hip_torque(const Vec2& pair_centre, double leg_force) {
+AxisPair thrust_moment_hip_torque(const Vec2& group_centre, double leg_force) {
   AxisPair torque{};
-  torque[kAxisY] = -pair_centre[0] * leg_force;
-  torque[kAxisX] = pair_centre[1] * leg_force;
+  torque[kAxisY] = -group_centre.x() * leg_force;
+  torque[kAxisX] = group_centre.y() * leg_force;
   return torque;
 }
 

@@ -1,6 +1,8 @@
 #include "hopsim/estimate/estimator.hpp"
 
 #include <numbers>
+#include <stdexcept>
+#include <string>
 
 namespace hopsim {
 
@@ -8,7 +10,7 @@ namespace {
 double rad_per_s(double hz) { return 2 * std::numbers::pi * hz; }
 }  // namespace
 
-Estimator::Estimator(const RobotSpec& spec)
+Estimator::Estimator(const RobotSpec& spec, const std::vector<std::vector<int>>& virtual_legs)
     : velocity_{{{rad_per_s(spec.estimator.velocity_cutoff_hz), spec.sim.step},
                  {rad_per_s(spec.estimator.velocity_cutoff_hz), spec.sim.step},
                  {rad_per_s(spec.estimator.velocity_cutoff_hz), spec.sim.step}}},
@@ -26,6 +28,17 @@ Estimator::Estimator(const RobotSpec& spec)
     });
   }
   estimate_.leg_count = spec.leg_count();
+  if (virtual_legs.size() > kMaxLegs)
+    throw std::invalid_argument("estimator: " + std::to_string(virtual_legs.size()) + " virtual legs, at most " +
+                                std::to_string(kMaxLegs));
+  for (const std::vector<int>& group : virtual_legs) {
+    for (int leg : group)
+      if (leg < 0 || leg >= spec.leg_count())
+        throw std::invalid_argument("estimator: virtual leg of leg " + std::to_string(leg) + ", the robot has " +
+                                    std::to_string(spec.leg_count()));
+    virtual_legs_.push_back({group, GroundTimeMeter(spec.controller.ground_time)});
+  }
+  estimate_.virtual_leg_count = static_cast<int>(virtual_legs.size());
 }
 
 const Estimate& Estimator::update(const Sensors& sensors) {
@@ -54,6 +67,17 @@ const Estimate& Estimator::update(const Sensors& sensors) {
     leg.phase = f.contact.phase();
     f.ground_time.update(leg.edge, sensors.time);
     leg.ground_time = f.ground_time.ground_time();
+  }
+  // A virtual leg stands when any of its feet does: its touchdown is one event.
+  for (int g = 0; g < e.virtual_leg_count; ++g) {
+    VirtualLegMeters& meters = virtual_legs_[g];
+    VirtualLegEstimate& group = e.virtual_legs[g];
+    bool ground = false;
+    for (int leg : meters.legs) ground = ground || e.legs[leg].phase == Phase::Ground;
+    group.edge = {group.phase == Phase::Sky && ground, group.phase == Phase::Ground && !ground};
+    group.phase = ground ? Phase::Ground : Phase::Sky;
+    meters.ground_time.update(group.edge, sensors.time);
+    group.ground_time = meters.ground_time.ground_time();
   }
   return e;
 }

@@ -4,6 +4,8 @@
 #include <numbers>
 #include <sstream>
 
+#include "hopsim/spec/gait.hpp"
+
 namespace hopsim {
 
 namespace {
@@ -19,7 +21,7 @@ Simulation::Simulation(const RobotSpec& spec, const MotionCommand& command, cons
                        const std::string& gait)
     : spec_(spec),
       model_(spec_, initial),
-      estimator_(spec_),
+      estimator_(spec_, virtual_leg_groups(spec_.gait, spec_.leg_count())),
       controller_(make_controller(spec_, command, gait)) {}
 
 bool Simulation::step(StepObserver* observer) {

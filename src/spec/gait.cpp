@@ -4,6 +4,36 @@
 
 namespace hopsim {
 
+void validate_gait(const Gait& gait, int leg_count) {
+  const std::string where = "gait \"" + gait.name + "\": ";
+  if (gait.groups.empty()) throw InputError(where + "no groups of legs (virtual legs)");
+  std::vector<int> group_of(static_cast<size_t>(leg_count), -1);
+  for (size_t g = 0; g < gait.groups.size(); ++g) {
+    const std::string group = "group " + std::to_string(g);
+    if (gait.groups[g].empty()) throw InputError(where + group + " is empty");
+    for (int leg : gait.groups[g]) {
+      if (leg < 0 || leg >= leg_count)
+        throw InputError(where + group + ": leg " + std::to_string(leg) + " is not one of the robot's legs 0.." +
+                         std::to_string(leg_count - 1));
+      if (group_of[leg] >= 0)
+        throw InputError(where + "leg " + std::to_string(leg) + " is in group " + std::to_string(group_of[leg]) +
+                         " and in " + group + " (each leg in exactly one group)");
+      group_of[leg] = static_cast<int>(g);
+    }
+  }
+  for (int leg = 0; leg < leg_count; ++leg)
+    if (group_of[leg] < 0) throw InputError(where + "leg " + std::to_string(leg) + " is in no group");
+  std::vector<int> named(gait.groups.size(), 0);
+  for (int g : gait.stance_order) {
+    if (g < 0 || g >= static_cast<int>(gait.groups.size()))
+      throw InputError(where + "stance order names group " + std::to_string(g) + ", not one of groups 0.." +
+                       std::to_string(gait.groups.size() - 1));
+    if (named[g]++) throw InputError(where + "stance order names group " + std::to_string(g) + " twice");
+  }
+  for (size_t g = 0; g < named.size(); ++g)
+    if (!named[g]) throw InputError(where + "stance order does not name group " + std::to_string(g));
+}
+
 const std::vector<Gait>& gaits() {
   // Thesis 5.2 pairs, SPEC legs 1..4 at hips (-,-), (+,-), (-,+), (+,+).
   // Bound centres its feet (without, 2D bound falls 6/10 within 9 s, running
@@ -11,9 +41,9 @@ const std::vector<Gait>& gaits() {
   // side pair's thrust moment (without, 3/20 fall); bound needs no such
   // feed-forward (its pitch swing is the gait).
   static const std::vector<Gait> table = {
-      {"trot", {{{0, 3}, {1, 2}}}, Gait::RockingAxis::Diagonal, false, false},
-      {"pace", {{{0, 1}, {2, 3}}}, Gait::RockingAxis::Roll, true, true},
-      {"bound", {{{0, 2}, {1, 3}}}, Gait::RockingAxis::Pitch, true, false},
+      {"trot", {{0, 3}, {1, 2}}, {0, 1}, Gait::RockingAxis::Diagonal, false, false},
+      {"pace", {{0, 1}, {2, 3}}, {0, 1}, Gait::RockingAxis::Roll, true, true},
+      {"bound", {{0, 2}, {1, 3}}, {0, 1}, Gait::RockingAxis::Pitch, true, false},
   };
   return table;
 }
@@ -30,6 +60,17 @@ const Gait& gait_named(const std::string& name) {
   std::string known;
   for (const Gait& g : gaits()) known += (known.empty() ? "" : ", ") + g.name;
   throw InputError("gait \"" + name + "\": unknown (known gaits: " + known + ")");
+}
+
+std::vector<std::vector<int>> virtual_leg_groups(const std::string& gait, int leg_count) {
+  if (!gait.empty()) {
+    const Gait& g = gait_named(gait);
+    validate_gait(g, leg_count);
+    return g.groups;
+  }
+  std::vector<std::vector<int>> alone;
+  for (int leg = 0; leg < leg_count; ++leg) alone.push_back({leg});
+  return alone;
 }
 
 }  // namespace hopsim

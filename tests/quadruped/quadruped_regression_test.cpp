@@ -38,20 +38,24 @@ class TouchdownWatcher final : public StepObserver {
   std::array<std::vector<long>, kMaxLegs> touchdowns;
 };
 
-// How far apart (in steps) a pair's two feet land: for each touchdown of one
-// foot, the nearest touchdown of its partner.
+// How far apart (in steps) the feet of a group (a pair, in these gaits)
+// land: for each touchdown of one foot, the nearest touchdown of a partner.
 struct SyncStats {
   long touchdowns = 0, max_gap = 0;
 
   void add(const TouchdownWatcher& w, const Gait& gait) {
-    for (const auto& pair : gait.pairs) {
-      // Both ways round, so a foot that misses its partner's stance shows up.
-      for (const auto& [mine, partner] : {std::pair{pair[0], pair[1]}, std::pair{pair[1], pair[0]}}) {
-        for (long t : w.touchdowns[mine]) {
-          long gap = 1 << 20;
-          for (long u : w.touchdowns[partner]) gap = std::min(gap, std::abs(t - u));
-          ++touchdowns;
-          max_gap = std::max(max_gap, gap);
+    for (const auto& group : gait.groups) {
+      // Every ordered pair of the group's legs (both ways round), so a foot
+      // that misses its partner's stance shows up.
+      for (int mine : group) {
+        for (int partner : group) {
+          if (partner == mine) continue;
+          for (long t : w.touchdowns[mine]) {
+            long gap = 1 << 20;
+            for (long u : w.touchdowns[partner]) gap = std::min(gap, std::abs(t - u));
+            ++touchdowns;
+            max_gap = std::max(max_gap, gap);
+          }
         }
       }
     }

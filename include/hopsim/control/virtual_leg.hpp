@@ -1,18 +1,26 @@
-// Pure laws for two legs acting as one virtual leg (thesis 5.2, SPEC section
-// 5): where the virtual hip is, how a world-frame touchdown angle becomes a
-// hip target, and how a yaw moment becomes hip torques of the standing pair.
-// No ODE, no state. Positions are in the body's horizontal frame (x forward).
+// Pure laws for a group of legs acting as one virtual leg (thesis 5.2, SPEC
+// section 5): where the virtual hip is, how a world-frame touchdown angle
+// becomes a hip target, and how a yaw moment becomes hip torques of the
+// standing group. Groups of any size (one leg to all of them). No ODE, no
+// state. Positions are Vec2 in the body's horizontal frame (x forward); hip
+// torques stay per hip axis (AxisPair: about y, then about x), as the hip
+// servos apply them, not a vector of that plane.
 #pragma once
 
 #include <array>
+#include <span>
 
-#include "hopsim/spec/robot_spec.hpp"
 #include "hopsim/core/signals.hpp"
 
 namespace hopsim {
 
-// The virtual leg's hip: the midpoint of its two hips.
-Vec2 pair_midpoint(const Vec2& hip_a, const Vec2& hip_b);
+// The virtual leg's hip: the mean of its hips (for two, their midpoint).
+Vec2 group_centre(std::span<const Vec2> hips);
+
+// Hip i's offset from the group's centre, written as the mean of its
+// differences to every hip of the group: the same point, and for a pair
+// exactly +-half the hips' difference (no rounding through the centre).
+Vec2 hip_offset_from_centre(std::span<const Vec2> hips, size_t i);
 
 // World-frame leg angles that put the foot at a horizontal offset from the
 // hip for a leg of length r (ODE signs, SPEC 5): about y a foot ahead (+x)
@@ -31,24 +39,28 @@ double hip_target_for_world_angle(double world_leg_angle, double body_angle, dou
 Vec2 foot_force_from_hip_torque(const AxisPair& hip_torque, double radius);
 AxisPair hip_torque_for_foot_force(const Vec2& force, double radius);
 
-// A pure yaw couple from two standing feet: equal and opposite horizontal
-// forces, perpendicular to the line between the feet, so no net force and no
-// roll or pitch torque on the body. offset_a is leg a's lever arm from the
-// pair's centre (leg b's is -offset_a; the controller uses the hips'
-// offsets). Returns the hip torques of legs a and b; a zero offset gives zero.
-std::array<AxisPair, 2> yaw_couple_hip_torques(double yaw_moment, const Vec2& offset_a, double radius);
+// A pure yaw couple from the standing feet of a group: horizontal forces
+// perpendicular to each foot's lever arm from the group's centre (offsets,
+// hip_offset_from_centre: the controller uses the hips' offsets), each foot
+// carrying the share |d_i|^2 / sum |d|^2 of the moment. Offsets about their
+// centre sum to zero, so the forces do too: no net force, no roll or pitch
+// torque on the body. Returns the hip torques of the first offsets.size()
+// legs; offsets all zero (one leg, or coincident hips) give zero.
+std::array<AxisPair, kMaxLegs> yaw_couple_hip_torques(double yaw_moment, std::span<const Vec2> offsets,
+                                                      double radius);
 
 // The yaw moment about the body centre of the horizontal foot forces that
-// hip torques make, with the forces acting at the given points (body frame).
-double yaw_moment_of_hip_torques(const std::array<Vec2, 2>& points,
-                                 const std::array<AxisPair, 2>& hip_torques, double radius);
+// hip torques make, with the forces acting at the given points (body frame;
+// one torque per point).
+double yaw_moment_of_hip_torques(std::span<const Vec2> points, std::span<const AxisPair> hip_torques,
+                                 double radius);
 
 // The hip torques that cancel the moment a standing leg's thrust makes about
-// the body centre when its pair stands off-centre: the leg pushes the body
-// at about the pair's centre c, so tau_y = -c_x F and tau_x = c_y F (body
+// the body centre when its group stands off-centre: the leg pushes the body
+// at about the group's centre c, so tau_y = -c_x F and tau_x = c_y F (body
 // frame) turn that push into a ground force through the centre of mass.
-// Zero for a pair centred on the body (trot).
-AxisPair thrust_moment_hip_torque(const Vec2& pair_centre, double leg_force);
+// Zero for a group centred on the body (a trot pair).
+AxisPair thrust_moment_hip_torque(const Vec2& group_centre, double leg_force);
 
 // Stance yaw servo (SPEC 5 change (e)): Mz = -(kp*yaw + kd*yaw_rate).
 double yaw_servo_moment(double yaw, double yaw_rate, double kp, double kd);

@@ -47,6 +47,14 @@ struct LegEstimate {
   double ground_time = 0;       // s, Tg: length of this foot's last stance
 };
 
+// A virtual leg: a group of legs that stand together (the gait's grouping;
+// each leg alone for a robot without gaits).
+struct VirtualLegEstimate {
+  Phase phase = Phase::Sky;  // GROUND when any of its feet is (filtered phases)
+  PhaseEdge edge;            // this step's change of that phase
+  double ground_time = 0;    // s, Tg: length of the group's last stance
+};
+
 struct Estimate {
   double time = 0;          // s
   Vec3 position = Vec3::Zero();      // m, body centre
@@ -56,6 +64,8 @@ struct Estimate {
   Vec3 angle_rates = Vec3::Zero();   // rad/s: roll, pitch, yaw rates (filtered derivatives)
   int leg_count = 0;
   std::array<LegEstimate, kMaxLegs> legs{};
+  int virtual_leg_count = 0;
+  std::array<VirtualLegEstimate, kMaxLegs> virtual_legs{};  // in the order of the gait's groups
 };
 
 // What the model applies: actuation only.

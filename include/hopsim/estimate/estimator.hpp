@@ -1,4 +1,6 @@
-// Sensors -> Estimate: one filter bank per run.
+// Sensors -> Estimate: one filter bank per run. Besides each leg's filtered
+// phase it estimates the virtual legs it is told of (groups of legs that
+// stand together): their phases, edges and ground times.
 #pragma once
 
 #include <vector>
@@ -11,7 +13,10 @@ namespace hopsim {
 
 class Estimator {
  public:
-  explicit Estimator(const RobotSpec& spec);
+  // virtual_legs: groups of leg indices (virtual_leg_groups() of the spec's
+  // gait), at most kMaxLegs. Throws std::invalid_argument for a leg the robot
+  // has not.
+  Estimator(const RobotSpec& spec, const std::vector<std::vector<int>>& virtual_legs);
   const Estimate& update(const Sensors& sensors);
   const Estimate& estimate() const { return estimate_; }
 
@@ -22,11 +27,16 @@ class Estimator {
     ContactPhaseFilter contact;
     GroundTimeMeter ground_time;
   };
+  struct VirtualLegMeters {
+    std::vector<int> legs;
+    GroundTimeMeter ground_time;
+  };
   std::array<DifferentiatingFilter, 3> velocity_;
   std::array<DifferentiatingFilter, 3> acceleration_;
   std::array<DifferentiatingFilter, 3> angle_rate_;
   AngleUnwrapper yaw_;
   std::vector<LegFilters> legs_;
+  std::vector<VirtualLegMeters> virtual_legs_;
   Estimate estimate_;
 };
 

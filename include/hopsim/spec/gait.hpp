@@ -1,9 +1,8 @@
-// The quadruped's gaits as data (thesis 5.2, SPEC section 5): which legs
-// pair into each virtual leg, the axis the body rocks about, and the one
-// gait-specific choice, whether a pair places its feet about the body centre.
+// Gaits as data (thesis 5.2, SPEC section 5): a grouping of a robot's legs
+// into virtual legs (the legs of one group stand together, as one leg), the
+// order in which the groups stand, and the gait's own control choices.
 #pragma once
 
-#include <array>
 #include <string>
 #include <vector>
 
@@ -11,26 +10,39 @@ namespace hopsim {
 
 struct Gait {
   std::string name;
-  // Legs (0-based: SPEC's leg 1 is index 0) of virtual leg 0 and virtual leg 1.
-  std::array<std::array<int, 2>, 2> pairs{};
+  // The virtual legs: each a group of leg indices (0-based: SPEC's leg 1 is
+  // index 0), of any size from one leg to all of them.
+  std::vector<std::vector<int>> groups;
+  // The order the groups stand in, one cycle, as indices into groups; the
+  // first stands first.
+  std::vector<int> stance_order;
   // The body axis an alternating stance rocks it about: bound pitches (y),
   // pace rolls (x), trot rocks about the diagonals. A planar robot cannot
   // roll, so its controller refuses a gait that rocks about x.
   enum class RockingAxis { Diagonal, Roll, Pitch };
   RockingAxis rocking_axis = RockingAxis::Diagonal;
-  // Foot centring: a pair whose hips sit off the body centre places its feet
-  // relative to the body centre instead of its own hip midpoint (a trot pair's
-  // midpoint is the centre, so there it changes nothing).
+  // Foot centring: a group whose hips sit off the body centre places its feet
+  // relative to the body centre instead of its own hip centre (a trot pair's
+  // centre is the body's, so there it changes nothing).
   bool centre_feet = false;
-  // Thrust-moment feed-forward: a standing leg of an off-centre pair adds the
-  // hip torque that points its push through the centre of mass.
+  // Thrust-moment feed-forward: a standing leg of an off-centre group adds
+  // the hip torque that points its push through the centre of mass.
   bool cancel_thrust_moment = false;
 };
 
-// The gaits, default (trot) first.
+// Throws InputError (naming the gait) unless the gait groups exactly the legs
+// 0 .. leg_count-1: every group non-empty, each leg in exactly one group, and
+// the stance order naming each group exactly once.
+void validate_gait(const Gait& gait, int leg_count);
+
+// The quadruped's gaits, default (trot) first.
 const std::vector<Gait>& gaits();
 std::vector<std::string> gait_names();
 // Throws InputError naming the known gaits when there is no such gait.
 const Gait& gait_named(const std::string& name);
+
+// The virtual legs a robot's estimate tracks: its gait's groups, or, for a
+// robot without gaits (spec gait empty: the monopod, the biped), each leg alone.
+std::vector<std::vector<int>> virtual_leg_groups(const std::string& gait, int leg_count);
 
 }  // namespace hopsim

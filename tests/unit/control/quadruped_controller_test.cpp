@@ -1,0 +1,225 @@
+// The quadruped controller on hand-made estimates: which gaits it runs, that
+// it works from the gait's groups and the estimate's virtual legs, and its
+// stance laws for a pair and for a group of another size.
+#include "hopsim/control/quadruped_controller.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "hopsim/control/raibert_laws.hpp"
+#include "hopsim/control/virtual_leg.hpp"
+#include "hopsim/core/errors.hpp"
+#include "test_support.hpp"
+
+namespace hopsim {
+namespace {
+
+// The InputError the controller's constructor throws, or "" when none.
+std::string construction_error(const RobotSpec& spec, const Gait& gait) {
+  try {
+    QuadrupedController controller(spec, MotionCommand{}, gait);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// A quadruped in the air: every foot up, the legs at their upper stops, and
+// the estimate's virtual legs those of the gait.
+Estimate airborne(const RobotSpec& spec, const Gait& gait) {
+  Estimate e;
+  e.leg_count = 4;
+  e.virtual_leg_count = static_cast<int>(gait.groups.size());
+  for (auto& leg : e.legs) leg.slider_position = spec.slider.upper_stop;
+  for (auto& v : e.virtual_legs) v.ground_time = spec.controller.ground_time;
+  return e;
+}
+
+// Puts a group's feet down, and so the group (as the estimator would).
+void land(Estimate& e, const Gait& gait, int group) {
+  for (int leg : gait.groups[group]) {
+    e.legs[leg].raw_contact = true;
+    e.legs[leg].phase = Phase::Ground;
+  }
+  e.virtual_legs[group].phase = Phase::Ground;
+}
+
+TEST(QuadrupedController, PaceIsRefusedInTwoDimensionsWhereItIsATrot) {
+  try {
+    make_controller(test::shipped_robot("quadruped2d.toml", {}, "pace"), MotionCommand{}, "pace");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("same as --gait trot"), std::string::npos) << e.what();
+  }
+  for (const std::string gait : {"trot", "bound"})
+    EXPECT_NO_THROW(make_controller(test::shipped_robot("quadruped2d.toml", {}, gait), MotionCommand{}, gait));
+  EXPECT_NO_THROW(make_controller(test::shipped_robot("quadruped3d.toml", {}, "pace"), MotionCommand{}, "pace"));
+}
+
+TEST(QuadrupedController, RunsOnlyTheGaitItsSpecWasLoadedFor) {
+  // The spec holds one gait's [gait.<name>.*] values: running another gait
+  // with it would silently use the wrong gains.
+  const RobotSpec trot = test::shipped_robot("quadruped3d.toml");
+  EXPECT_EQ(trot.gait, "trot");
+  EXPECT_NO_THROW(make_controller(trot, MotionCommand{}, ""));
+  try {
+    make_controller(trot, MotionCommand{}, "pace");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("loaded for gait \"trot\""), std::string::npos) << e.what();
+  }
+}
+
+TEST(QuadrupedController, RefusesAGaitOfOtherThanTwoGroups) {
+  // The leg-state machine alternates two virtual legs: one group of four (a
+  // pronk) or four single legs are valid gaits it cannot run.
+  const RobotSpec spec = test::shipped_robot("quadruped3d.toml");
+  const Gait pronk{"pronk", {{0, 1, 2, 3}}, {0}};
+  const std::string error = construction_error(spec, pronk);
+  EXPECT_NE(error.find("gait \"pronk\": 1 groups of legs; the quadruped controller alternates exactly two"),
+            std::string::npos)
+      << error;
+  EXPECT_NE(construction_error(spec, {"walk", {{0}, {1}, {2}, {3}}, {0, 3, 1, 2}}).find("4 groups"),
+            std::string::npos);
+}
+
+TEST(QuadrupedController, RefusesAGaitThatDoesNotGroupItsLegs) {
+  const RobotSpec spec = test::shipped_robot("quadruped3d.toml");
+  const std::string error = construction_error(spec, {"lame", {{0, 3}, {1}}, {0, 1}});
+  EXPECT_NE(error.find(spec.source + ": gait \"lame\": leg 2 is in no group"), std::string::npos) << error;
+}
+
+TEST(QuadrupedController, NeedsTheEstimateToTrackTheGaitsVirtualLegs) {
+  const RobotSpec spec = test::shipped_robot("quadruped3d.toml");
+  QuadrupedController controller(spec, MotionCommand{}, gait_named("trot"));
+  Estimate e = airborne(spec, gait_named("trot"));
+  e.virtual_leg_count = 4;  // each leg alone: not the trot's pairs
+  EXPECT_THROW(controller.update(e), std::invalid_argument);
+}
+
+TEST(QuadrupedController, TheGroupFirstInTheStanceOrderIsActiveFirst) {
+  const RobotSpec spec = test::shipped_robot("quadruped3d.toml");
+  Gait reversed = gait_named("trot");
+  reversed.stance_order = {1, 0};
+  for (const Gait& gait : {gait_named("trot"), reversed}) {
+    QuadrupedController controller(spec, MotionCommand{}, gait);
+    Estimate e = airborne(spec, gait);
+    e.velocity.z() = -1;  // falling: the active legs reach for the ground
+    const int first = gait.stance_order[0], second = gait.stance_order[1];
+    const ControllerOutput flight = controller.update(e);
+    ASSERT_EQ(flight.trace.leg_state, 1);
+    const double reach = std::min(active_flight_slider_force(-1, spec.slider.upper_stop, spec.controller.ks,
+                                                             spec.slider.upper_stop, spec.controller.retraction_force),
+                                  spec.controller.flight_force_limit);
+    for (int leg : gait.groups[first]) EXPECT_EQ(flight.command.legs[leg].slider_force, reach) << gait.stance_order[0];
+    for (int leg : gait.groups[second])
+      EXPECT_EQ(flight.command.legs[leg].slider_force, spec.controller.retraction_force) << gait.stance_order[0];
+    // The first group lands: its stance is counted under its own group.
+    land(e, gait, first);
+    EXPECT_EQ(controller.update(e).trace.leg_state, 2);
+    const SummaryCounts counts = controller.summary_counts();
+    ASSERT_EQ(counts.size(), 2u);
+    EXPECT_EQ(counts[first].second, 1);
+    EXPECT_EQ(counts[second].second, 0);
+  }
+}
+
+TEST(QuadrupedController, PlacesTheFeetWithTheActiveVirtualLegsGroundTime) {
+  // Eq. 5.9: p = Tg v / 2 + k6 (v - v_des), with Tg the active group's
+  // estimated last stance, not another group's or a foot's.
+  const RobotSpec spec = test::shipped_robot("quadruped3d.toml");
+  const Gait& trot = gait_named("trot");
+  QuadrupedController controller(spec, MotionCommand{}, trot);
+  Estimate e = airborne(spec, trot);
+  e.velocity = {0.8, 0.0, -1.0};
+  e.virtual_legs[0].ground_time = 0.13;
+  e.virtual_legs[1].ground_time = 0.05;
+  for (auto& leg : e.legs) leg.ground_time = 0.2;
+  const ControllerTrace trace = controller.update(e).trace;
+  ASSERT_EQ(trace.leg_state, 1);  // group 0 prepares to land
+  EXPECT_DOUBLE_EQ(trace.foot_placement.x(), foot_placement(0.13, 0.8, 0.0, spec.controller.k6));
+  EXPECT_DOUBLE_EQ(trace.foot_placement.y(), foot_placement(0.13, 0.0, 0.0, spec.controller.k6));
+}
+
+// A pace pair in stance whose second foot has not landed yet.
+struct HalfLandedPair {
+  RobotSpec spec = test::shipped_robot("quadruped3d.toml", {}, "pace");
+  std::unique_ptr<Controller> controller = make_controller(spec, MotionCommand{}, "pace");
+  Estimate estimate = airborne(spec, gait_named("pace"));
+
+  HalfLandedPair() {
+    estimate.angles.roll = 0.05;  // the attitude law has something to say
+    estimate.angle_rates = {1.0, 0.5, 0.0};
+    // Pace pair 1 is legs 0 and 1 (SPEC legs 1 and 2): leg 0 is down, so the pair is.
+    estimate.legs[0].raw_contact = true;
+    estimate.legs[0].phase = Phase::Ground;
+    estimate.virtual_legs[0].phase = Phase::Ground;
+    estimate.legs[0].hip_angle = {0.10, 0.20};
+    estimate.legs[1].hip_angle = {0.02, 0.30};
+    estimate.legs[1].hip_rate = {0.5, -0.5};
+  }
+};
+
+TEST(QuadrupedController, AFootNotYetDownKeepsItsPartnersAngleInsteadOfTheStanceTorque) {
+  HalfLandedPair pair;
+  const ControllerOutput stance = pair.controller->update(pair.estimate);
+  ASSERT_EQ(stance.trace.leg_state, 2);  // the pair stands: either foot is enough
+  const ControllerSpec& gains = pair.spec.controller;
+  const LegEstimate& partner = pair.estimate.legs[0];
+  const LegEstimate& landing = pair.estimate.legs[1];
+  for (int axis : {kAxisY, kAxisX}) {
+    EXPECT_DOUBLE_EQ(stance.trace.legs[1].hip_angle_desired[axis], partner.hip_angle[axis]);
+    EXPECT_DOUBLE_EQ(stance.command.legs[1].hip_torque[axis],
+                     leg_servo_torque(landing.hip_angle[axis], partner.hip_angle[axis], landing.hip_rate[axis],
+                                      gains.k1, gains.k2));
+  }
+  // Once it is down too, both legs take the stance torques.
+  pair.estimate.legs[1].raw_contact = true;
+  pair.estimate.legs[1].phase = Phase::Ground;
+  const Command both = pair.controller->update(pair.estimate).command;
+  EXPECT_NE(both.legs[1].hip_torque[kAxisX],
+            leg_servo_torque(landing.hip_angle[kAxisX], partner.hip_angle[kAxisX], landing.hip_rate[kAxisX],
+                             gains.k1, gains.k2));
+  EXPECT_GT(std::abs(both.legs[1].hip_torque[kAxisX]), 100);  // k4 * roll rate and the thrust feed-forward
+}
+
+TEST(QuadrupedController, AGroupOfThreeStandsOnAPureYawCouple) {
+  // Groups of one and three legs: with the body level and at rest the only
+  // stance hip torques are the yaw servo's couple, which pushes no net force
+  // and turns the body by exactly the servo's moment.
+  const RobotSpec spec = test::shipped_robot("quadruped3d.toml");
+  const Gait gait{"three and one", {{0, 1, 3}, {2}}, {0, 1}};
+  QuadrupedController controller(spec, MotionCommand{}, gait);
+  Estimate e = airborne(spec, gait);
+  e.angles.yaw = 0.1;
+  e.angle_rates.z() = -0.2;
+  land(e, gait, 0);
+  const ControllerOutput out = controller.update(e);
+  ASSERT_EQ(out.trace.leg_state, 2);
+  const Command& c = out.command;
+  const double r = spec.placement_radius();
+  Vec2 net = Vec2::Zero();
+  std::array<Vec2, 3> hips;
+  std::array<AxisPair, 3> torques;
+  for (size_t i = 0; i < 3; ++i) {
+    const int leg = gait.groups[0][i];
+    hips[i] = spec.hips[leg];
+    torques[i] = c.legs[leg].hip_torque;
+    net += foot_force_from_hip_torque(torques[i], r);
+    EXPECT_EQ(c.legs[leg].slider_lower_stop, spec.slider.middle_stop) << "standing leg " << leg;
+  }
+  EXPECT_NEAR(net.norm(), 0, 1e-9);
+  const double servo = yaw_servo_moment(0.1, -0.2, spec.controller.yaw_kp, spec.controller.yaw_kd);
+  ASSERT_GT(std::abs(servo), 1);
+  EXPECT_NEAR(yaw_moment_of_hip_torques(hips, torques, r), servo, 1e-9);
+  // The lone leg rests, retracted.
+  EXPECT_EQ(c.legs[2].slider_force, spec.controller.retraction_force);
+  EXPECT_EQ(c.legs[2].slider_lower_stop, spec.slider.lower_stop);
+}
+
+}  // namespace
+}  // namespace hopsim
