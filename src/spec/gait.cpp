@@ -62,6 +62,18 @@ const Gait& gait_named(const std::string& name) {
   throw InputError("gait \"" + name + "\": unknown (known gaits: " + known + ")");
 }
 
+std::string describe_groups(const Gait& gait) {
+  std::string text;
+  for (const std::vector<int>& group : gait.groups) {
+    if (!text.empty()) text += " / ";
+    for (size_t i = 0; i < group.size(); ++i) {
+      if (i) text += '+';
+      text += std::to_string(group[i] + 1);
+    }
+  }
+  return text;
+}
+
 std::vector<std::vector<int>> virtual_leg_groups(const std::string& gait, int leg_count) {
   if (!gait.empty()) {
     const Gait& g = gait_named(gait);

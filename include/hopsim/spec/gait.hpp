@@ -41,6 +41,9 @@ std::vector<std::string> gait_names();
 // Throws InputError naming the known gaits when there is no such gait.
 const Gait& gait_named(const std::string& name);
 
+// The groups in SPEC's leg numbers (from 1), as help text shows them: "1+4 / 2+3".
+std::string describe_groups(const Gait& gait);
+
 // The virtual legs a robot's estimate tracks: its gait's groups, or, for a
 // robot without gaits (spec gait empty: the monopod, the biped), each leg alone.
 std::vector<std::vector<int>> virtual_leg_groups(const std::string& gait, int leg_count);

@@ -56,6 +56,12 @@ TEST(Gaits, GroupTheRightHips) {
   EXPECT_EQ(gait_named("bound").rocking_axis, Gait::RockingAxis::Pitch);
 }
 
+TEST(Gaits, DescribeTheirGroupsInSpecLegNumbers) {
+  EXPECT_EQ(describe_groups(gait_named("trot")), "1+4 / 2+3");
+  EXPECT_EQ(describe_groups({"pronk", {{0, 1, 2, 3}}, {0}}), "1+2+3+4");
+  EXPECT_EQ(describe_groups({"biped", {{0}, {1}}, {0, 1}}), "1 / 2");
+}
+
 TEST(Gaits, UnknownNameIsAnInputErrorNamingTheKnownOnes) {
   try {
     gait_named("gallop");
