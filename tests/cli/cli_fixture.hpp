@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <functional>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -74,10 +75,13 @@ class ProgramCli : public testing::Test {
     fs::remove(dir_ / "out.json");
   }
 
-  // Starts `program args...`, lets it run for `run_for`, sends `signal_number`,
-  // and returns its exit code (-1 if it did not exit normally).
+  // Starts `program args...`, waits until `ready` holds (at most a minute: a
+  // loaded machine or a sanitizer build may take seconds to produce its first
+  // output), lets it run for `run_for` more, sends `signal_number`, and returns
+  // its exit code (-1 if it did not exit normally).
   static int interrupt_after(const std::string& program, std::vector<std::string> args,
-                             std::chrono::milliseconds run_for, int signal_number) {
+                             std::chrono::milliseconds run_for, int signal_number,
+                             const std::function<bool()>& ready = [] { return true; }) {
     const std::string exe = test::program(program);
     args.insert(args.begin(), exe);
     std::vector<char*> argv;
@@ -85,6 +89,9 @@ class ProgramCli : public testing::Test {
     argv.push_back(nullptr);
     pid_t pid = 0;
     if (posix_spawn(&pid, exe.c_str(), nullptr, nullptr, argv.data(), environ) != 0) return -1;
+    const auto give_up = std::chrono::steady_clock::now() + std::chrono::minutes(1);
+    while (!ready() && std::chrono::steady_clock::now() < give_up)
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
     std::this_thread::sleep_for(run_for);
     ::kill(pid, signal_number);
     int status = 0;

@@ -54,7 +54,8 @@ TEST_F(Frames, EveryRobotAndGaitRenders) {
 TEST_F(Frames, InterruptLeavesOnlyWholeFrames) {
   const std::string frames = (dir_ / "frames").string();
   EXPECT_EQ(interrupt_after("monopod", {"--duration", "1000", "--frames", frames, "--size", "320x240", "--quiet"},
-                            std::chrono::milliseconds(1500), SIGTERM),
+                            std::chrono::milliseconds(500), SIGTERM,
+                            [&] { return fs::exists(fs::path(frames) / "frame_000001.png"); }),
             143);
   const auto names = listing(frames);
   ASSERT_FALSE(names.empty());

@@ -111,7 +111,14 @@ TEST_F(MonopodCli, SummaryJsonHasEveryKey) {
 TEST_F(MonopodCli, InterruptKeepsWholeRowsAndExits130) {
   const std::string csv = (dir_ / "long.csv").string();
   EXPECT_EQ(interrupt_after("monopod", {"--duration", "100000", "--csv", csv, "--quiet"},
-                            std::chrono::milliseconds(600), SIGINT),
+                            std::chrono::milliseconds(300), SIGINT, [&] {
+                              // Running: its log (under a temporary name until it closes) has rows.
+                              for (const auto& entry : fs::directory_iterator(dir_))
+                                if (entry.path().filename().string().rfind("long.csv", 0) == 0 &&
+                                    entry.is_regular_file() && entry.file_size() > 0)
+                                  return true;
+                              return false;
+                            }),
             130);
   const std::string text = slurp(csv);
   ASSERT_FALSE(text.empty());
