@@ -1,7 +1,5 @@
 #include "hopsim/study/study.hpp"
 
-#include <toml++/toml.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -15,6 +13,7 @@
 #include "hopsim/io/data_paths.hpp"
 #include "hopsim/io/number_format.hpp"
 #include "hopsim/core/errors.hpp"
+#include "hopsim/io/toml_schema.hpp"
 #include "hopsim/spec/gait.hpp"
 #include "hopsim/study/study_measures.hpp"
 
@@ -32,16 +31,60 @@ std::string join(const std::vector<std::string>& items, const char* separator = 
   return out;
 }
 
-// Everything wrong with a study file is reported as "FILE: WHERE: PROBLEM".
-struct StudyErrors {
-  std::string file;
-  [[noreturn]] void fail(const std::string& where, const std::string& problem) const {
-    throw InputError(file + ": " + where + ": " + problem);
-  }
-};
+using enum ValueType;
+
+// The programs a study can run: the robot kinds a robot file may name.
+std::vector<std::string> program_names() {
+  for (const KeyRule& rule : robot_key_rules(RobotKind::Monopod))
+    if (rule.key == "robot.kind") return rule.choices;
+  return {};
+}
+
+const TomlSchema& study_schema() {
+  static const TomlSchema schema({
+      {"study.title", String, "", "printed above the table"},
+      {"study.program", String, "", "the robot program that runs every case", {}, {}, program_names()},
+      {"study.dim", Integer, "", "2 (planar) or 3; default 2", {}, {}, {"2", "3"}},
+      {"study.gait", String, "", "quadruped only: the gait every case runs (default: the first)"},
+      {"study.duration_s", Number, "s", "simulated time of each run; default 10", any_finite(), closed(1e-9, 1e6)},
+      {"study.robot", String, "", "base robot file, relative to the study file (default: the program's own)"},
+      {"study.perturb", Integer, "runs", "perturbed runs per case, seeds 1..N (0: one unperturbed run)",
+       any_finite(), closed(0, kMaxPerturbRuns)},
+      {"study.perturb_amplitude", Number, "rad/s", "amplitude of the perturbed start", any_finite(), closed(0, 10)},
+      {"conditions.pitch_mean_max_deg", Number, "deg", "pitch_ok: |mean pitch| at most this", any_finite(), closed(0, 90)},
+      {"conditions.pitch_rms_max_deg", Number, "deg", "pitch_ok: pitch rms at most this", any_finite(), closed(0, 90)},
+      {"conditions.clearance_min_fraction", Number, "", "hop_ok: foot clearance at apex at least this share of the reach",
+       any_finite(), closed(-1, 10)},
+      {"conditions.clearance_max_fraction", Number, "", "hop_ok: foot clearance at apex at most this share of the reach",
+       any_finite(), closed(0, 100)},
+      {"conditions.placement_error_max_fraction", Number, "",
+       "placement_ok: median touchdown error at most this share of the reach", any_finite(), closed(0, 1)},
+      {"base", Section, "", "robot-file keys every case starts from"},
+      {"case", Section, "", "[[case]] tables: id and the robot-file keys of one case"},
+      {"grid", Section, "", "axes: robot-file key = [values] or { from, to, step }"},
+  });
+  return schema;
+}
+
+const KeyRule& rule(const std::string& key) { return *study_schema().find(key); }
+
+double number_or(const toml::table& root, const std::string& key, double fallback, const ValueOrigin& errors) {
+  const toml::node* node = node_at(root, key);
+  return node ? read_number(*node, rule(key), errors) : fallback;
+}
+
+long long integer_or(const toml::table& root, const std::string& key, long long fallback, const ValueOrigin& errors) {
+  const toml::node* node = node_at(root, key);
+  return node ? read_integer(*node, rule(key), errors) : fallback;
+}
+
+std::string string_or(const toml::table& root, const std::string& key, const ValueOrigin& errors) {
+  const toml::node* node = node_at(root, key);
+  return node ? read_string(*node, rule(key), errors) : "";
+}
 
 // A TOML value as the text an Override carries (what --set would be given).
-std::string toml_text(const toml::node& node, const std::string& where, const StudyErrors& errors) {
+std::string toml_text(const toml::node& node, const std::string& where, const ValueOrigin& errors) {
   if (auto v = node.as_integer()) return std::to_string(v->get());
   if (auto v = node.as_floating_point()) {
     if (std::isnan(v->get())) errors.fail(where, "nan is not a value a study can run");
@@ -77,47 +120,30 @@ void flatten(const toml::table& table, const std::string& prefix,
   }
 }
 
-void check_keys(const toml::table& table, const std::string& section, const std::vector<std::string>& allowed,
-                const StudyErrors& errors) {
-  for (const auto& [name, node] : table) {
-    std::string key(name.str());
-    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
-      errors.fail(section.empty() ? key : section + "." + key, "unknown key (allowed: " + join(allowed) + ")");
-  }
-}
-
-double number_at(const toml::table& table, const std::string& key, const std::string& where, double fallback,
-                 double min, double max, const StudyErrors& errors) {
-  const toml::node* node = table.get(key);
-  if (!node) return fallback;
+// One bound of a grid range { from, to, step }.
+double range_bound(const toml::table& range, const std::string& part, const std::string& where,
+                   const ValueOrigin& errors) {
+  const toml::node* node = range.get(part);
+  if (!node) errors.fail(where, "a range needs from, to and step; " + part + " is missing");
   std::optional<double> v = node->value<double>();
-  if (!v || !std::isfinite(*v) || *v < min || *v > max)
-    errors.fail(where, "expected a number in [" + shortest_decimal(min) + ", " + shortest_decimal(max) + "]");
+  if (!v || !std::isfinite(*v) || std::abs(*v) > 1e300)
+    errors.fail(where + "." + part, "expected a number in [-1e+300, 1e+300]");
   return *v;
 }
 
-std::string string_at(const toml::table& table, const std::string& key, const std::string& where,
-                      const StudyErrors& errors) {
-  const toml::node* node = table.get(key);
-  if (!node) return "";
-  if (!node->is_string()) errors.fail(where, "expected a string in \"quotes\"");
-  return std::string(node->as_string()->get());
-}
-
 // A grid axis: a non-empty list of values, or { from, to, step }.
-std::vector<std::string> axis_values(const std::string& key, const toml::node& node, const StudyErrors& errors) {
+std::vector<std::string> axis_values(const std::string& key, const toml::node& node, const ValueOrigin& errors) {
   const std::string where = "grid." + key;
   std::vector<std::string> values;
   if (const toml::array* list = node.as_array()) {
     for (const auto& item : *list) values.push_back(toml_text(item, where, errors));
   } else if (const toml::table* range = node.as_table()) {
-    check_keys(*range, where, {"from", "to", "step"}, errors);
-    for (const char* part : {"from", "to", "step"})
-      if (!range->contains(part))
-        errors.fail(where, std::string("a range needs from, to and step; ") + part + " is missing");
-    double from = number_at(*range, "from", where + ".from", 0, -1e300, 1e300, errors);
-    double to = number_at(*range, "to", where + ".to", 0, -1e300, 1e300, errors);
-    double step = number_at(*range, "step", where + ".step", 0, 0, 1e300, errors);
+    for (const auto& [name, value] : *range)
+      if (name != "from" && name != "to" && name != "step")
+        errors.fail(where + "." + std::string(name.str()), "unknown key (allowed: from, to, step)");
+    const double from = range_bound(*range, "from", where, errors);
+    const double to = range_bound(*range, "to", where, errors);
+    const double step = range_bound(*range, "step", where, errors);
     if (step <= 0) errors.fail(where + ".step", "must be > 0");
     if (to < from)
       errors.fail(where, "to (" + shortest_decimal(to) + ") must be >= from (" + shortest_decimal(from) + ")");
@@ -151,7 +177,7 @@ std::string read_text(const std::string& path, const char* what) {
 std::string robot_file_value(const toml::table& robot, const std::string& key, const std::string& gait) {
   const toml::node* node = gait.empty() ? nullptr : robot.at_path("gait." + gait + "." + key).node();
   if (!node) node = robot.at_path(key).node();
-  StudyErrors none{"robot file"};
+  const ValueOrigin none("robot file");
   return node ? toml_text(*node, key, none) : "";
 }
 
@@ -161,50 +187,17 @@ bool printable_id(const std::string& id) {
   });
 }
 
-}  // namespace
-
-std::string default_robot_file(const std::string& program, int dim) {
-  if (program == "biped") return "biped.toml";
-  return program + std::to_string(dim) + "d.toml";
-}
-
-Study parse_study(const std::string& toml_text_in, const std::string& source_name, const std::string& base_directory) {
-  const StudyErrors errors{source_name};
-  toml::table root;
-  try {
-    root = toml::parse(toml_text_in, source_name);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream out;
-    out << source_name << ":" << e.source().begin.line << ":" << e.source().begin.column
-        << ": syntax error: " << e.description();
-    throw InputError(out.str());
-  }
-  check_keys(root, "", {"study", "base", "case", "grid", "conditions"}, errors);
-
-  Study study;
-  study.source = source_name;
-  study.name = fs::path(source_name).stem().string();
-  study.limits = default_stability_limits();
-
-  // [study]: what runs.
-  const toml::table* settings = root["study"].as_table();
-  if (!settings)
+// [study]: what runs, the base robot file read once.
+void read_settings(const toml::table& root, const std::string& base_directory, const ValueOrigin& errors,
+                   Study& study) {
+  if (!root["study"].as_table())
     errors.fail("study",
                 "missing section [study] (program, dim, gait, duration_s, robot, perturb, perturb_amplitude, title)");
-  check_keys(*settings, "study",
-             {"title", "program", "dim", "gait", "duration_s", "robot", "perturb", "perturb_amplitude"}, errors);
-  study.title = string_at(*settings, "title", "study.title", errors);
-  study.program = string_at(*settings, "program", "study.program", errors);
-  if (study.program != "monopod" && study.program != "biped" && study.program != "quadruped")
-    errors.fail("study.program",
-                "expected one of \"monopod\", \"biped\", \"quadruped\", got \"" + study.program + "\"");
-  const toml::node* dim = settings->get("dim");
-  if (dim && !dim->is_integer()) errors.fail("study.dim", "expected 2 or 3");
-  study.dim = dim ? static_cast<int>(dim->as_integer()->get()) : 2;
-  const bool dim_ok = study.program == "biped" ? study.dim == 2 : (study.dim == 2 || study.dim == 3);
-  if (!dim_ok)
-    errors.fail("study.dim", study.program == "biped" ? "the biped is planar: must be 2" : "expected 2 or 3");
-  study.gait = string_at(*settings, "gait", "study.gait", errors);
+  study.title = string_or(root, "study.title", errors);
+  study.program = read_string(required(root, rule("study.program"), errors), rule("study.program"), errors);
+  study.dim = static_cast<int>(integer_or(root, "study.dim", 2, errors));
+  if (study.program == "biped" && study.dim != 2) errors.fail("study.dim", "the biped is planar: must be 2");
+  study.gait = string_or(root, "study.gait", errors);
   if (study.program == "quadruped") {
     if (study.gait.empty()) study.gait = gait_names().front();
     try {
@@ -215,13 +208,10 @@ Study parse_study(const std::string& toml_text_in, const std::string& source_nam
   } else if (!study.gait.empty()) {
     errors.fail("study.gait", "only the quadruped has gaits; remove it for the " + study.program);
   }
-  study.duration_s = number_at(*settings, "duration_s", "study.duration_s", 10, 1e-9, 1e6, errors);
-  study.perturb_runs =
-      static_cast<int>(number_at(*settings, "perturb", "study.perturb", 0, 0, kMaxPerturbRuns, errors));
-  if (settings->get("perturb") && !settings->get("perturb")->is_integer())
-    errors.fail("study.perturb", "expected a whole number of runs per case (0 = one unperturbed run)");
-  study.perturb_amplitude = number_at(*settings, "perturb_amplitude", "study.perturb_amplitude", 0.01, 0, 10, errors);
-  const std::string robot = string_at(*settings, "robot", "study.robot", errors);
+  study.duration_s = number_or(root, "study.duration_s", 10, errors);
+  study.perturb_runs = static_cast<int>(integer_or(root, "study.perturb", 0, errors));
+  study.perturb_amplitude = number_or(root, "study.perturb_amplitude", 0.01, errors);
+  const std::string robot = string_or(root, "study.robot", errors);
   study.robot_path = robot.empty() ? robot_file_path(default_robot_file(study.program, study.dim))
                                    : (fs::path(base_directory) / robot).lexically_normal().string();
   try {
@@ -229,93 +219,88 @@ Study parse_study(const std::string& toml_text_in, const std::string& source_nam
   } catch (const InputError& e) {
     errors.fail("study.robot", e.what());
   }
+}
 
-  // [conditions]: thresholds of the stability conditions.
-  if (const toml::node* node = root.get("conditions")) {
-    const toml::table* c = node->as_table();
-    if (!c) errors.fail("conditions", "expected a section [conditions]");
-    check_keys(*c, "conditions",
-               {"pitch_mean_max_deg", "pitch_rms_max_deg", "clearance_min_fraction", "clearance_max_fraction",
-                "placement_error_max_fraction"},
-               errors);
-    StabilityLimits& l = study.limits;
-    l.pitch_mean_max_deg =
-        number_at(*c, "pitch_mean_max_deg", "conditions.pitch_mean_max_deg", l.pitch_mean_max_deg, 0, 90, errors);
-    l.pitch_rms_max_deg =
-        number_at(*c, "pitch_rms_max_deg", "conditions.pitch_rms_max_deg", l.pitch_rms_max_deg, 0, 90, errors);
-    l.clearance_min_fraction = number_at(*c, "clearance_min_fraction", "conditions.clearance_min_fraction",
-                                         l.clearance_min_fraction, -1, 10, errors);
-    l.clearance_max_fraction = number_at(*c, "clearance_max_fraction", "conditions.clearance_max_fraction",
-                                         l.clearance_max_fraction, 0, 100, errors);
-    l.placement_error_max_fraction =
-        number_at(*c, "placement_error_max_fraction", "conditions.placement_error_max_fraction",
-                  l.placement_error_max_fraction, 0, 1, errors);
-  }
+// [conditions]: thresholds of the stability conditions.
+void read_conditions(const toml::table& root, const ValueOrigin& errors, StabilityLimits& l) {
+  l.pitch_mean_max_deg = number_or(root, "conditions.pitch_mean_max_deg", l.pitch_mean_max_deg, errors);
+  l.pitch_rms_max_deg = number_or(root, "conditions.pitch_rms_max_deg", l.pitch_rms_max_deg, errors);
+  l.clearance_min_fraction = number_or(root, "conditions.clearance_min_fraction", l.clearance_min_fraction, errors);
+  l.clearance_max_fraction = number_or(root, "conditions.clearance_max_fraction", l.clearance_max_fraction, errors);
+  l.placement_error_max_fraction =
+      number_or(root, "conditions.placement_error_max_fraction", l.placement_error_max_fraction, errors);
+}
 
-  // [base]: overrides every case starts from.
+// [base]: overrides every case starts from.
+std::vector<Override> read_base(const toml::table& root, const ValueOrigin& errors) {
   std::vector<Override> base;
-  if (const toml::node* node = root.get("base")) {
-    if (!node->is_table()) errors.fail("base", "expected a section [base] of robot-file keys");
-    std::vector<std::pair<std::string, const toml::node*>> leaves;
-    flatten(*node->as_table(), "", leaves, false);
-    for (const auto& [key, value] : leaves) base.push_back({key, toml_text(*value, "base." + key, errors)});
-  }
-  auto with_base = [&](const std::vector<Override>& own) {
-    std::vector<Override> merged = base;
-    for (const auto& o : own) {
-      auto same = std::find_if(merged.begin(), merged.end(), [&](const Override& m) { return m.key == o.key; });
-      if (same != merged.end())
-        same->value = o.value;
-      else
-        merged.push_back(o);
-    }
-    return merged;
-  };
+  const toml::node* node = root.get("base");
+  if (!node) return base;
+  if (!node->is_table()) errors.fail("base", "expected a section [base] of robot-file keys");
+  std::vector<std::pair<std::string, const toml::node*>> leaves;
+  flatten(*node->as_table(), "", leaves, false);
+  for (const auto& [key, value] : leaves) base.push_back({key, toml_text(*value, "base." + key, errors)});
+  return base;
+}
 
-  // [[case]] or [grid]: what varies.
-  const toml::node* case_node = root.get("case");
-  const toml::node* grid_node = root.get("grid");
-  if (case_node && grid_node) errors.fail("case", "give either [[case]] entries or a [grid], not both");
-  if (!case_node && !grid_node) errors.fail("study", "no [[case]] entries and no [grid]: nothing to run");
-  std::vector<std::string> varied;  // keys that cases set
-  if (case_node) {
-    const toml::array* list = case_node->as_array();
-    if (!list || !list->is_array_of_tables())
-      errors.fail("case", "expected [[case]] tables (id = \"...\" and robot-file keys)");
-    if (list->empty()) errors.fail("case", "empty list of cases");
-    std::set<std::string> ids;
-    for (size_t i = 0; i < list->size(); ++i) {
-      const toml::table& entry = *list->get(i)->as_table();
-      const std::string where = "case " + std::to_string(i + 1);
-      const toml::node* id = entry.get("id");
-      if (!id || !id->is_string()) errors.fail(where, "needs id = \"...\" (a unique name)");
-      StudyCase c;
-      c.id = std::string(id->as_string()->get());
-      if (!printable_id(c.id))
-        errors.fail(where + " id \"" + c.id + "\"", "must be 1-200 printable characters without , \" or |");
-      if (!ids.insert(c.id).second) errors.fail("case " + c.id, "duplicate case id");
-      std::vector<std::pair<std::string, const toml::node*>> leaves;
-      flatten(entry, "", leaves, false);
-      std::vector<Override> own;
-      for (const auto& [key, value] : leaves)
-        if (key != "id") {
-          own.push_back({key, toml_text(*value, "case " + c.id + ": " + key, errors)});
-          varied.push_back(key);
-        }
-      c.overrides = with_base(own);
-      study.cases.push_back(std::move(c));
-    }
-  } else {
-    const toml::table* grid = grid_node->as_table();
-    if (!grid) errors.fail("grid", "expected a section [grid] of axes (key = [values] or { from, to, step })");
-    std::vector<std::pair<std::string, const toml::node*>> leaves;
-    flatten(*grid, "", leaves, true);
-    if (leaves.empty()) errors.fail("grid", "empty grid: give at least one axis, e.g. controller.ks = [2000, 2500]");
-    for (const auto& [key, value] : leaves) study.axes.push_back({key, axis_values(key, *value, errors)});
+// A case's own overrides on top of the base's (the case wins).
+std::vector<Override> with_base(const std::vector<Override>& base, const std::vector<Override>& own) {
+  std::vector<Override> merged = base;
+  for (const auto& o : own) {
+    auto same = std::find_if(merged.begin(), merged.end(), [&](const Override& m) { return m.key == o.key; });
+    if (same != merged.end())
+      same->value = o.value;
+    else
+      merged.push_back(o);
   }
+  return merged;
+}
 
-  // Validate every case against the robot file, exactly as --set would.
-  std::vector<std::string> schema_keys;
+// [[case]] entries; returns the keys they set.
+std::vector<std::string> read_cases(const toml::node& case_node, const std::vector<Override>& base,
+                                    const ValueOrigin& errors, Study& study) {
+  const toml::array* list = case_node.as_array();
+  if (!list || !list->is_array_of_tables())
+    errors.fail("case", "expected [[case]] tables (id = \"...\" and robot-file keys)");
+  if (list->empty()) errors.fail("case", "empty list of cases");
+  std::vector<std::string> varied;
+  std::set<std::string> ids;
+  for (size_t i = 0; i < list->size(); ++i) {
+    const toml::table& entry = *list->get(i)->as_table();
+    const std::string where = "case " + std::to_string(i + 1);
+    const toml::node* id = entry.get("id");
+    if (!id || !id->is_string()) errors.fail(where, "needs id = \"...\" (a unique name)");
+    StudyCase c;
+    c.id = std::string(id->as_string()->get());
+    if (!printable_id(c.id))
+      errors.fail(where + " id \"" + c.id + "\"", "must be 1-200 printable characters without , \" or |");
+    if (!ids.insert(c.id).second) errors.fail("case " + c.id, "duplicate case id");
+    std::vector<std::pair<std::string, const toml::node*>> leaves;
+    flatten(entry, "", leaves, false);
+    std::vector<Override> own;
+    for (const auto& [key, value] : leaves)
+      if (key != "id") {
+        own.push_back({key, toml_text(*value, "case " + c.id + ": " + key, errors)});
+        varied.push_back(key);
+      }
+    c.overrides = with_base(base, own);
+    study.cases.push_back(std::move(c));
+  }
+  return varied;
+}
+
+// [grid]: its axes, in file order until the robot schema orders them.
+void read_grid(const toml::node& grid_node, const ValueOrigin& errors, Study& study) {
+  const toml::table* grid = grid_node.as_table();
+  if (!grid) errors.fail("grid", "expected a section [grid] of axes (key = [values] or { from, to, step })");
+  std::vector<std::pair<std::string, const toml::node*>> leaves;
+  flatten(*grid, "", leaves, true);
+  if (leaves.empty()) errors.fail("grid", "empty grid: give at least one axis, e.g. controller.ks = [2000, 2500]");
+  for (const auto& [key, value] : leaves) study.axes.push_back({key, axis_values(key, *value, errors)});
+}
+
+// The robot file a study names, with the base applied, must be the program's robot.
+RobotSpec check_base_robot(const Study& study, const std::vector<Override>& base, const ValueOrigin& errors) {
   RobotSpec base_spec;
   try {
     base_spec = parse_robot_spec(study.robot_text, study.robot_path, base, study.gait);
@@ -324,16 +309,19 @@ Study parse_study(const std::string& toml_text_in, const std::string& source_nam
     if (message.rfind("--set ", 0) == 0) message = message.substr(6);
     errors.fail("base", message);
   }
-  const std::string expected_kind = study.program;
-  if (to_string(base_spec.kind) != expected_kind)
+  if (to_string(base_spec.kind) != study.program)
     errors.fail("study.robot",
-                study.robot_path + " describes a " + to_string(base_spec.kind) + ", not a " + expected_kind);
+                study.robot_path + " describes a " + to_string(base_spec.kind) + ", not a " + study.program);
   if (base_spec.dim != study.dim)
     errors.fail("study.dim", std::to_string(study.dim) + " but " + study.robot_path +
                                  " has robot.dim = " + std::to_string(base_spec.dim));
-  // Unknown keys are left to parse_robot_spec below: its message lists the section's keys.
-  schema_keys = robot_keys(base_spec.kind);
-  // Axes and parameter columns in schema order: the thesis's order (m_b, m_L, m_s, ks, k1..k5).
+  return base_spec;
+}
+
+// Axes and parameter columns in schema order: the thesis's order (m_b, m_L, m_s, ks, k1..k5).
+// Unknown keys are left to parse_robot_spec: its message lists the section's keys.
+void order_parameters(RobotKind kind, std::vector<std::string> varied, Study& study) {
+  const std::vector<std::string> schema_keys = robot_keys(kind);
   std::sort(study.axes.begin(), study.axes.end(), [&](const GridAxis& a, const GridAxis& b) {
     return std::find(schema_keys.begin(), schema_keys.end(), a.key) <
            std::find(schema_keys.begin(), schema_keys.end(), b.key);
@@ -341,30 +329,34 @@ Study parse_study(const std::string& toml_text_in, const std::string& source_nam
   for (const auto& axis : study.axes) varied.push_back(axis.key);
   for (const auto& key : schema_keys)
     if (std::find(varied.begin(), varied.end(), key) != varied.end()) study.parameter_keys.push_back(key);
+}
 
-  if (study.is_grid()) {
-    size_t total = 1;
-    for (const auto& axis : study.axes) {
-      total *= axis.values.size();
-      if (total > kMaxCases) errors.fail("grid", "more than 1000000 cases");
-    }
-    // The product with the first axis varying slowest.
-    for (size_t n = 0; n < total; ++n) {
-      StudyCase c;
-      std::vector<Override> own;
-      size_t rest = n, stride = total;
-      for (const auto& axis : study.axes) {
-        stride /= axis.values.size();
-        const std::string& value = axis.values[rest / stride];
-        rest %= stride;
-        own.push_back({axis.key, value});
-        c.id += (c.id.empty() ? "" : ";") + axis.key + "=" + value;
-      }
-      c.overrides = with_base(own);
-      study.cases.push_back(std::move(c));
-    }
+// The grid's product as cases, the first axis varying slowest.
+void expand_grid(const std::vector<Override>& base, const ValueOrigin& errors, Study& study) {
+  size_t total = 1;
+  for (const auto& axis : study.axes) {
+    total *= axis.values.size();
+    if (total > kMaxCases) errors.fail("grid", "more than 1000000 cases");
   }
+  for (size_t n = 0; n < total; ++n) {
+    StudyCase c;
+    std::vector<Override> own;
+    size_t rest = n, stride = total;
+    for (const auto& axis : study.axes) {
+      stride /= axis.values.size();
+      const std::string& value = axis.values[rest / stride];
+      rest %= stride;
+      own.push_back({axis.key, value});
+      c.id += (c.id.empty() ? "" : ";") + axis.key + "=" + value;
+    }
+    c.overrides = with_base(base, own);
+    study.cases.push_back(std::move(c));
+  }
+}
 
+// Every case validated against the robot file exactly as --set would be,
+// and the parameter values each runs with.
+void check_cases(const ValueOrigin& errors, Study& study) {
   const toml::table robot_table = toml::parse(study.robot_text, study.robot_path);
   for (auto& c : study.cases) {
     try {
@@ -379,6 +371,42 @@ Study parse_study(const std::string& toml_text_in, const std::string& source_nam
       c.parameter_values.push_back(own != c.overrides.end() ? own->value : robot_file_value(robot_table, key, study.gait));
     }
   }
+}
+
+}  // namespace
+
+std::string default_robot_file(const std::string& program, int dim) {
+  if (program == "biped") return "biped.toml";
+  return program + std::to_string(dim) + "d.toml";
+}
+
+Study parse_study(const std::string& toml_text_in, const std::string& source_name, const std::string& base_directory) {
+  const ValueOrigin errors(source_name, "study file");
+  const toml::table root = parse_toml(toml_text_in, source_name);
+  study_schema().check_known_keys(root, errors);
+
+  Study study;
+  study.source = source_name;
+  study.name = fs::path(source_name).stem().string();
+  study.limits = default_stability_limits();
+  read_settings(root, base_directory, errors, study);
+  read_conditions(root, errors, study.limits);
+  const std::vector<Override> base = read_base(root, errors);
+
+  const toml::node* case_node = root.get("case");
+  const toml::node* grid_node = root.get("grid");
+  if (case_node && grid_node) errors.fail("case", "give either [[case]] entries or a [grid], not both");
+  if (!case_node && !grid_node) errors.fail("study", "no [[case]] entries and no [grid]: nothing to run");
+  std::vector<std::string> varied;  // keys that cases set
+  if (case_node)
+    varied = read_cases(*case_node, base, errors, study);
+  else
+    read_grid(*grid_node, errors, study);
+
+  const RobotSpec base_spec = check_base_robot(study, base, errors);
+  order_parameters(base_spec.kind, varied, study);
+  if (study.is_grid()) expand_grid(base, errors, study);
+  check_cases(errors, study);
   return study;
 }
 

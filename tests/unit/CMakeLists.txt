@@ -8,7 +8,8 @@ hopsim_add_test(unit_control LABELS unit control SOURCES
   control/raibert_laws_test.cpp control/leg_state_machine_test.cpp control/virtual_leg_test.cpp
   control/monopod_controller_test.cpp control/biped_controller_test.cpp control/quadruped_controller_test.cpp)
 hopsim_add_test(unit_run LABELS unit run SOURCES run/simulation_test.cpp run/summary_test.cpp)
-hopsim_add_test(unit_io LABELS unit io SOURCES io/atomic_file_test.cpp io/data_paths_test.cpp io/number_format_test.cpp)
+hopsim_add_test(unit_io LABELS unit io SOURCES io/atomic_file_test.cpp io/data_paths_test.cpp io/number_format_test.cpp
+  io/toml_schema_test.cpp)
 hopsim_add_test(unit_render LABELS unit render SOURCES
   render/camera_test.cpp render/shape_mesh_test.cpp render/sky_and_ground_test.cpp render/textures_test.cpp
   LIBRARIES hopsim_render)

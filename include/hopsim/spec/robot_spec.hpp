@@ -10,6 +10,8 @@
 
 namespace hopsim {
 
+struct KeyRule;  // hopsim/io/toml_schema.hpp
+
 enum class RobotKind { Monopod, Biped, Quadruped };
 
 struct BodySpec {
@@ -123,8 +125,10 @@ RobotSpec load_robot_spec(const std::string& path, const std::vector<Override>& 
 RobotSpec parse_robot_spec(const std::string& toml_text, const std::string& source_name,
                            const std::vector<Override>& overrides = {}, const std::string& gait = {});
 
-// Every dotted key a robot file of this kind holds, in schema order.
+// Every dotted key a robot file of this kind holds, in schema order, and its
+// rule: type, unit, allowed values, meaning.
 std::vector<std::string> robot_keys(RobotKind kind);
+std::vector<KeyRule> robot_key_rules(RobotKind kind);
 const char* to_string(RobotKind kind);
 
 }  // namespace hopsim
