@@ -19,6 +19,7 @@
 #include "hopsim/core/errors.hpp"
 #include "hopsim/study/study.hpp"
 #include "hopsim/study/study_measures.hpp"
+#include "hopsim/study/shard_merge.hpp"
 #include "hopsim/study/study_runner.hpp"
 #include "command_line.hpp"
 

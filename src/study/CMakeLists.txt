@@ -1,2 +1,14 @@
-# Parameter studies: study files, worker processes, resumable CSV, tables and maps.
-hopsim_library(hopsim_study SOURCES study.cpp study_measures.cpp study_runner.cpp study_table.cpp LINK hopsim_run)
+# Parameter studies: study files, one case's run and its measures, the results
+# table and its CSV, the reports, worker processes, sweeps and shard merges.
+hopsim_library(hopsim_study SOURCES
+  study.cpp
+  study_measures.cpp
+  case_run.cpp
+  summary_serialization.cpp
+  worker_pool.cpp
+  study_csv.cpp
+  study_table.cpp
+  study_report.cpp
+  study_runner.cpp
+  shard_merge.cpp
+  LINK hopsim_run)

@@ -16,9 +16,9 @@
 #include <filesystem>
 #include <string>
 
+#include "hopsim/study/case_run.hpp"
 #include "hopsim/study/study.hpp"
 #include "hopsim/study/study_runner.hpp"
-#include "hopsim/study/study_table.hpp"
 
 namespace {
 

@@ -9,7 +9,8 @@
 #include "hopsim/core/errors.hpp"
 #include "hopsim/study/study.hpp"
 #include "hopsim/study/study_measures.hpp"
-#include "hopsim/study/study_table.hpp"
+#include "hopsim/study/study_csv.hpp"
+#include "hopsim/study/summary_serialization.hpp"
 #include "study_test_support.hpp"
 
 namespace hopsim {

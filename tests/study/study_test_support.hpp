@@ -12,6 +12,7 @@
 #include <sstream>
 #include <string>
 
+#include "hopsim/study/study_csv.hpp"
 #include "hopsim/study/study_table.hpp"
 #include "test_support.hpp"
 

@@ -35,18 +35,13 @@ struct SweepResult {
   std::vector<std::string> warnings;  // e.g. no gnuplot
 };
 
-// Companion file names: OUT.csv -> OUT.md, OUT.png, OUT.csv.partial.
-std::string companion_path(const std::string& csv_path, const std::string& extension);
+// OUT.csv -> OUT.csv.partial: the rows finished so far.
 std::string partial_path(const std::string& csv_path);
 
 // Throws InputError (earlier results under other columns), EnvironmentError
 // (an output cannot be written, a worker died). Stops early when *stop becomes
-// non-zero, keeping OUT.partial.
+// non-zero, keeping OUT.partial. Shards (shard_count > 1) write no reports:
+// merging them does (shard_merge.hpp).
 SweepResult run_sweep(const Study& study, const SweepOptions& options, const volatile std::sig_atomic_t* stop);
-
-// Merges shard CSVs into out_path in case order. Rows of one case in two
-// shards must agree apart from timing columns. With a study, also checks every
-// case is there and writes the Markdown table and map.
-SweepResult merge_sweeps(const std::string& out_path, const std::vector<std::string>& shard_paths, const Study* study);
 
 }  // namespace hopsim

@@ -1,30 +1,30 @@
-// A study's results as one CSV table: the columns a study produces, one row
+// A study's results as one table: the columns a study produces and one row
 // per case (one run, or an ensemble of perturbed runs reduced to fall
-// fraction, mean and standard deviation), reading rows back for resume and
-// merge, and the thesis-layout Markdown table.
+// fraction, mean and standard deviation); and which case a row read back
+// for resume and merge finished.
 #pragma once
 
+#include <array>
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "hopsim/study/study.hpp"
 #include "hopsim/run/summary.hpp"
+#include "hopsim/study/study.hpp"
+#include "hopsim/study/study_csv.hpp"
 
 namespace hopsim {
 
-using CsvRow = std::vector<std::string>;
+// The three stability conditions' columns (study_measures.hpp), "true" or "false".
+inline constexpr std::array<const char*, 3> kConditionColumns = {"pitch_ok", "hop_ok", "placement_ok"};
 
 // Columns whose values differ between identical runs (machine load): the
 // only ones allowed to differ between --jobs settings, shards and resumes.
 bool is_timing_column(const std::string& name);
 
-// One case's run (seed 0: unperturbed) as computed, with the study measures added.
-Summary run_study_case(const Study& study, size_t case_index, int seed);
-
-// Exact text form of a summary, for the pipe from a worker process.
-std::string serialize_summary(const Summary& summary);
-Summary deserialize_summary(const std::string& text);  // throws std::runtime_error when malformed
+// Rows whose verdict is "stable"; 0 when the header has no verdict column.
+size_t count_stable(const CsvRow& header, const std::vector<CsvRow>& rows);
 
 class StudyTable {
  public:
@@ -44,22 +44,5 @@ class StudyTable {
   std::vector<std::string> metric_keys_;    // single runs: summary keys in column order
   std::vector<std::string> ensemble_keys_;  // ensembles: numeric keys that get _mean and _std
 };
-
-std::string csv_line(const CsvRow& cells);  // with the newline; quotes cells that need it
-struct CsvTable {
-  std::vector<std::string> header;
-  std::vector<CsvRow> rows;  // whole rows only: a torn last line is dropped
-};
-CsvTable read_csv(const std::string& path);  // throws InputError when unreadable
-
-// The thesis's layout: parameters as rows, cases as columns, measured
-// metrics, the verdict and the three conditions at the bottom. A grid of two
-// axes becomes a verdict matrix instead.
-std::string study_markdown(const Study& study, const StudyTable& table, const std::vector<CsvRow>& rows);
-
-// Figure 3.1: a PNG map of a two-axis grid through gnuplot. Returns a warning
-// (empty when written); a missing gnuplot is a warning, not an error.
-std::string write_stability_map(const Study& study, const StudyTable& table, const std::vector<CsvRow>& rows,
-                                const std::string& png_path);
 
 }  // namespace hopsim
