@@ -1,5 +1,5 @@
 # What every robot executable shares: options, outputs, the run loop.
-add_library(hopsim_app STATIC robot_program.cpp)
+add_library(hopsim_app STATIC robot_program.cpp listings.cpp)
 target_include_directories(hopsim_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hopsim_app PUBLIC hopsim_run hopsim_render CLI11::CLI11)
 

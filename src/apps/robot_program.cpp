@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include "command_line.hpp"
+#include "listings.hpp"
 
 #include <cmath>
 #include <csignal>
@@ -18,6 +19,7 @@
 #include "hopsim/io/atomic_file.hpp"
 #include "hopsim/io/data_paths.hpp"
 #include "hopsim/core/errors.hpp"
+#include "hopsim/io/toml_schema.hpp"
 #include "hopsim/render/frame_recorder.hpp"
 #include "hopsim/run/robot_scene.hpp"
 #include "hopsim/spec/robot_spec.hpp"
@@ -48,6 +50,8 @@ struct Options {
   std::optional<long long> perturb_seed;
   double perturb_amplitude = 0.01;
   bool list_columns = false;
+  bool list_keys = false;
+  bool json = false;
   bool quiet = false;
   // Rendering
   std::string frames_dir;
@@ -199,9 +203,15 @@ int replay(const RobotProgram& program, const Options& o, const RobotSpec& spec,
   return kExitOk;
 }
 
-void list_columns(int leg_count) {
-  for (const auto& column : telemetry_columns(leg_count))
-    std::printf("%-24s %-6s %s\n", column.name.c_str(), column.unit.c_str(), column.meaning.c_str());
+// --list-keys and --list-columns: what the loaded robot's file holds and its telemetry logs.
+int print_listing(const Options& o, const RobotSpec& spec) {
+  if (o.list_keys && o.list_columns) throw InputError("--list-keys: give either --list-keys or --list-columns, not both");
+  const std::vector<KeyRule> keys = robot_key_rules(spec.kind);
+  const std::vector<TelemetryColumn> columns = telemetry_columns(spec.leg_count());
+  const std::string text = o.list_keys ? (o.json ? key_listing_json(spec.name, to_string(spec.kind), keys) : key_listing(keys))
+                                       : (o.json ? column_listing_json(columns) : column_listing(columns));
+  std::fputs(text.c_str(), stdout);
+  return kExitOk;
 }
 
 int run(const RobotProgram& program, const Options& o) {
@@ -212,10 +222,8 @@ int run(const RobotProgram& program, const Options& o) {
   const RobotSpec spec = load_robot_spec(robot_path, overrides, o.gait);
   if (spec.dim != o.dim && o.robot_file.empty())
     throw InputError(robot_path + ": robot.dim is " + std::to_string(spec.dim) + " but --dim is " + std::to_string(o.dim));
-  if (o.list_columns) {
-    list_columns(spec.leg_count());
-    return kExitOk;
-  }
+  if (o.json && !o.list_keys && !o.list_columns) throw InputError("--json: give it with --list-keys or --list-columns");
+  if (o.list_keys || o.list_columns) return print_listing(o, spec);
   if (!std::isfinite(o.duration) || o.duration <= 0 || o.duration > 1e6)
     throw InputError("--duration " + show(o.duration) + ": must be in (0, 1e6] s");
   if (!std::isfinite(o.perturb_amplitude) || o.perturb_amplitude < 0 || o.perturb_amplitude > 10)
@@ -312,6 +320,8 @@ int run_robot_program(const RobotProgram& program, int argc, char** argv) {
   app.add_option("--replay", o.replay_path,
                  "render frames from a telemetry CSV written by --csv, without running physics");
   app.add_flag("--list-columns", o.list_columns, "print the telemetry columns (name, unit, meaning) and exit");
+  app.add_flag("--list-keys", o.list_keys, "print every robot-file key (unit, allowed values, meaning) and exit");
+  app.add_flag("--json", o.json, "with --list-keys or --list-columns: print it as JSON");
   app.add_flag("--quiet", o.quiet, "print no summary");
   app.footer(
       "Exit codes: 0 the run completed (fallen or not), 1 the environment failed (e.g. an output "

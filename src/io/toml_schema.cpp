@@ -122,8 +122,8 @@ Range non_positive() { return {-kInf, 0, false, false}; }
 Range closed(double min, double max) { return {min, max, false, false}; }
 Range unlimited() { return {-kInf, kInf, false, false, true}; }
 
-std::string KeyRule::describe_allowed() const {
-  const std::string each = with_unit(allowed().describe(), unit);
+std::string KeyRule::describe_allowed(bool unit_too) const {
+  const std::string each = unit_too ? with_unit(allowed().describe(), unit) : allowed().describe();
   switch (type) {
     case ValueType::Number: return each;
     case ValueType::Integer: return choices.empty() ? "an integer " + each : join(choices, " or ");

@@ -59,7 +59,8 @@ struct KeyRule {
   int size = 0;                           // Vector, VectorList: numbers in each array
 
   Range allowed() const { return domain.intersect(range); }
-  std::string describe_allowed() const;  // what --list-keys prints and "missing" names
+  // What "missing" names and --list-keys prints (there without the unit: it has its own column).
+  std::string describe_allowed(bool with_unit = true) const;
 };
 
 // Where values come from, for the one line an error prints: "FILE: KEY: PROBLEM",
