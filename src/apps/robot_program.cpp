@@ -20,6 +20,7 @@
 #include "hopsim/io/data_paths.hpp"
 #include "hopsim/core/errors.hpp"
 #include "hopsim/io/toml_schema.hpp"
+#include "hopsim/model/ode_runtime.hpp"
 #include "hopsim/render/frame_recorder.hpp"
 #include "hopsim/run/robot_scene.hpp"
 #include "hopsim/spec/robot_spec.hpp"
@@ -334,6 +335,9 @@ int run_robot_program(const RobotProgram& program, int argc, char** argv) {
     return kExitInput;
   } catch (const EnvironmentError& e) {
     std::fprintf(stderr, "%s: %s\n", program.name.c_str(), e.what());
+    return kExitEnvironment;
+  } catch (const OdeError& e) {  // while building the robot; in a step it is a fall
+    std::fprintf(stderr, "%s: ODE cannot build this robot: %s\n", program.name.c_str(), e.what());
     return kExitEnvironment;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s: internal error: %s\n", program.name.c_str(), e.what());

@@ -30,6 +30,17 @@ dBodyID make_capsule_body(dWorldID world, double mass, double radius, double len
 
 HopperModel::HopperModel(const RobotSpec& spec, const InitialConditions& initial) : spec_(spec) {
   ensure_ode_initialised();
+  // What ODE refuses while the robot is built leaves nothing behind.
+  try {
+    build(initial);
+  } catch (...) {
+    destroy();
+    throw;
+  }
+}
+
+void HopperModel::build(const InitialConditions& initial) {
+  const RobotSpec& spec = spec_;
   world_ = dWorldCreate();
   dWorldSetGravity(world_, 0, 0, spec.world.gravity);
   dWorldSetERP(world_, spec.world.erp);
@@ -101,14 +112,26 @@ HopperModel::HopperModel(const RobotSpec& spec, const InitialConditions& initial
   }
 }
 
-HopperModel::~HopperModel() {
-  dJointGroupDestroy(contacts_);
-  dSpaceDestroy(space_);  // destroys its geoms
-  dWorldDestroy(world_);  // destroys bodies and joints
+HopperModel::~HopperModel() { destroy(); }
+
+void HopperModel::destroy() {
+  if (contacts_) dJointGroupDestroy(contacts_);
+  if (space_) dSpaceDestroy(space_);  // destroys its geoms
+  if (world_) dWorldDestroy(world_);  // destroys bodies and joints
+  contacts_ = nullptr;
+  space_ = nullptr;
+  world_ = nullptr;
 }
 
 void HopperModel::near_callback(void* self, dGeomID a, dGeomID b) {
-  static_cast<HopperModel*>(self)->handle_pair(a, b);
+  auto* model = static_cast<HopperModel*>(self);
+  // No exception may unwind through dSpaceCollide (the space would stay
+  // locked, and destroying it would fail): collide() throws it afterwards.
+  try {
+    model->handle_pair(a, b);
+  } catch (const OdeError& e) {
+    if (model->collide_error_.empty()) model->collide_error_ = e.what();
+  }
 }
 
 void HopperModel::handle_pair(dGeomID a, dGeomID b) {
@@ -143,6 +166,7 @@ void HopperModel::collide() {
   foot_contact_.fill(false);
   body_contact_ = false;
   dSpaceCollide(space_, this, &HopperModel::near_callback);
+  if (!collide_error_.empty()) throw OdeError(collide_error_);
 }
 
 Sensors HopperModel::read_sensors(double time) const {

@@ -5,7 +5,7 @@
 #include <atomic>
 #include <cstdarg>
 #include <cstdio>
-#include <cstdlib>
+#include <string>
 #include <mutex>
 
 namespace hopsim {
@@ -14,22 +14,27 @@ namespace {
 
 std::atomic<int> message_count{0};
 
-void report(const char* what, int code, const char* format, va_list args) {
+std::string describe(const char* what, int code, const char* format, va_list args) {
+  char text[1024];
+  std::vsnprintf(text, sizeof text, format, args);
+  return std::string("ODE ") + what + " " + std::to_string(code) + ": " + text;
+}
+
+// A warning: printed, and the step goes on.
+void on_message(int code, const char* format, va_list args) {
   message_count.fetch_add(1);
-  std::fprintf(stderr, "hopsim: ODE %s %d: ", what, code);
-  std::vfprintf(stderr, format, args);
-  std::fputc('\n', stderr);
+  std::fprintf(stderr, "hopsim: %s\n", describe("message", code, format, args).c_str());
 }
 
-void on_message(int code, const char* format, va_list args) { report("message", code, format, args); }
-
-// ODE cannot continue after an error or a failed internal check.
-[[noreturn]] void on_fatal(int code, const char* format, va_list args) {
-  report("error", code, format, args);
-  std::abort();
+// ODE cannot go on after an error or a failed internal check, and aborts if
+// the handler returns: the exception is the way out, to the step that caught it.
+[[noreturn]] void on_error(int code, const char* format, va_list args) {
+  throw OdeError(describe("error", code, format, args));
 }
 
-void on_error(int code, const char* format, va_list args) { on_fatal(code, format, args); }
+[[noreturn]] void on_debug(int code, const char* format, va_list args) {
+  throw OdeError(describe("internal check failed,", code, format, args));
+}
 
 }  // namespace
 
@@ -37,7 +42,7 @@ void ensure_ode_initialised() {
   static std::once_flag once;
   std::call_once(once, [] {
     dSetErrorHandler(on_error);
-    dSetDebugHandler(on_error);
+    dSetDebugHandler(on_debug);
     dSetMessageHandler(on_message);
     dInitODE2(0);
   });

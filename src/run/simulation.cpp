@@ -4,6 +4,8 @@
 #include <numbers>
 #include <sstream>
 
+#include "hopsim/model/ode_runtime.hpp"
+
 #include "hopsim/spec/gait.hpp"
 
 namespace hopsim {
@@ -26,6 +28,16 @@ Simulation::Simulation(const RobotSpec& spec, const MotionCommand& command, cons
 
 bool Simulation::step(StepObserver* observer) {
   if (fall_.fell) return false;
+  try {
+    return advance(observer);
+  } catch (const OdeError& e) {
+    // ODE cannot go on with this world: the run ends here, as a fall with ODE's words.
+    fall_ = {true, time(), e.what()};
+    return false;
+  }
+}
+
+bool Simulation::advance(StepObserver* observer) {
   const double t = time();
   model_.collide();
   sensors_ = model_.read_sensors(t);

@@ -6,3 +6,5 @@ hopsim_add_test(frames_cli LABELS cli render SOURCES frames_cli_test.cpp TIMEOUT
 add_dependencies(frames_cli monopod biped quadruped)
 hopsim_add_test(listings_cli LABELS cli SOURCES listings_cli_test.cpp)
 add_dependencies(listings_cli monopod biped quadruped)
+hopsim_add_test(extreme_values_cli LABELS cli SOURCES extreme_values_test.cpp TIMEOUT 300)
+add_dependencies(extreme_values_cli monopod biped quadruped)

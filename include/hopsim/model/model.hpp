@@ -6,6 +6,7 @@
 #include <ode/ode.h>
 
 #include <array>
+#include <string>
 #include <vector>
 
 #include "hopsim/spec/robot_spec.hpp"
@@ -33,6 +34,7 @@ class HopperModel {
   HopperModel& operator=(const HopperModel&) = delete;
 
   // Fills the contact group and records which feet (and whether the body) touch.
+  // collide() and step() throw OdeError when ODE fails; the model must then not be stepped again.
   void collide();
   Sensors read_sensors(double time) const;
   void apply(const Command& command);
@@ -55,6 +57,8 @@ class HopperModel {
   };
   static void near_callback(void* self, dGeomID a, dGeomID b);
   void handle_pair(dGeomID a, dGeomID b);
+  void build(const InitialConditions& initial);
+  void destroy();
 
   const RobotSpec& spec_;
   dWorldID world_ = nullptr;
@@ -67,6 +71,7 @@ class HopperModel {
   std::array<bool, kMaxLegs> foot_contact_{};
   bool body_contact_ = false;
   std::vector<dContactGeom> contact_buffer_;
+  std::string collide_error_;  // an OdeError met inside dSpaceCollide, thrown once it returns
 };
 
 }  // namespace hopsim

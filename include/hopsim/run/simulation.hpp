@@ -36,6 +36,7 @@ class Simulation {
 
   // Senses at t, controls, shows the observer the state at t, then integrates
   // to t + step. Returns false (and integrates nothing) once the robot has fallen.
+  // An error inside ODE ends the run as a fall whose reason is ODE's message.
   bool step(StepObserver* observer = nullptr);
 
   double time() const { return static_cast<double>(steps_) * spec_.sim.step; }  // s
@@ -51,6 +52,7 @@ class Simulation {
   HopperModel& model() { return model_; }
 
  private:
+  bool advance(StepObserver* observer);
   void check_fall(const Estimate& e);
 
   RobotSpec spec_;

@@ -98,6 +98,28 @@ std::string telemetry_of(const RobotSpec& spec) {
   return test::telemetry_bytes(spec, request);
 }
 
+TEST(Simulation, WhatODECannotIntegrateEndsTheRunAsAFallAndSparesOtherRuns) {
+  // A body far heavier than the schema allows (1e4 kg) sends ODE's quaternion
+  // normalisation an unusable value; its failed check must end this run, not the process.
+  const RobotSpec good = test::shipped_robot("monopod2d.toml");
+  const auto run_alone = [&] {
+    Simulation sim(good, forward(1.2));
+    while (sim.steps() < 400 && sim.step()) {
+    }
+    return final_state(sim);
+  };
+  const FinalState before = run_alone();
+  RobotSpec heavy = good;
+  heavy.body.mass = 1e300;
+  Simulation sim(heavy, forward(1.2));
+  while (sim.steps() < 400 && sim.step()) {
+  }
+  ASSERT_TRUE(sim.fall().fell);
+  EXPECT_EQ(sim.fall().reason.rfind("ODE ", 0), 0u) << sim.fall().reason;
+  EXPECT_FALSE(sim.step()) << "a failed world is not stepped again";
+  EXPECT_EQ(run_alone(), before) << "another run in the same process is unaffected";
+}
+
 TEST(Simulation, TelemetryIsBitForBitRepeatable) {
   const RobotSpec spec = test::shipped_robot("monopod3d.toml");
   const std::string first = telemetry_of(spec);
