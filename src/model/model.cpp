@@ -1,5 +1,7 @@
 #include "hopsim/model/model.hpp"
 
+#include <ode/ode.h>
+
 #include <cmath>
 #include <numbers>
 
@@ -28,66 +30,94 @@ dBodyID make_capsule_body(dWorldID world, double mass, double radius, double len
 
 }  // namespace
 
-HopperModel::HopperModel(const RobotSpec& spec, const InitialConditions& initial) : spec_(spec) {
-  ensure_ode_initialised();
-  // What ODE refuses while the robot is built leaves nothing behind.
-  try {
-    build(initial);
-  } catch (...) {
-    destroy();
-    throw;
-  }
-}
+struct HopperModel::Ode {
+  struct Leg {
+    dBodyID leg = nullptr, slider = nullptr;
+    dGeomID leg_geom = nullptr, slider_geom = nullptr;
+    dJointID hip = nullptr, prismatic = nullptr;
+    double lower_stop = 0;
+  };
 
-void HopperModel::build(const InitialConditions& initial) {
-  const RobotSpec& spec = spec_;
-  world_ = dWorldCreate();
-  dWorldSetGravity(world_, 0, 0, spec.world.gravity);
-  dWorldSetERP(world_, spec.world.erp);
-  dWorldSetCFM(world_, spec.world.cfm);
-  dWorldSetContactSurfaceLayer(world_, spec.contact.surface_layer);
-  space_ = dSimpleSpaceCreate(nullptr);
-  contacts_ = dJointGroupCreate(0);
-  ground_ = dCreatePlane(space_, 0, 0, 1, 0);
-  contact_buffer_.resize(spec.contact.max_points);
+  explicit Ode(const RobotSpec& spec) : spec(spec) {}
+  ~Ode() {
+    if (contacts) dJointGroupDestroy(contacts);
+    if (space) dSpaceDestroy(space);  // destroys its geoms
+    if (world) dWorldDestroy(world);  // destroys bodies and joints
+  }
+  Ode(const Ode&) = delete;
+  Ode& operator=(const Ode&) = delete;
+
+  static void near_callback(void* self, dGeomID a, dGeomID b);
+  void handle_pair(dGeomID a, dGeomID b);
+
+  const RobotSpec& spec;
+  dWorldID world = nullptr;
+  dSpaceID space = nullptr;
+  dJointGroupID contacts = nullptr;
+  bool contacts_pending = false;  // collide() made contacts no step() has consumed yet
+  dGeomID ground = nullptr;
+  dBodyID body = nullptr;
+  dGeomID body_geom = nullptr;
+  std::vector<Leg> legs;
+  std::array<bool, kMaxLegs> foot_contact{};
+  bool body_contact = false;
+  std::vector<dContactGeom> contact_buffer;
+  std::string collide_error;  // an OdeError met inside dSpaceCollide, thrown once it returns
+};
+
+// What ODE refuses while the robot is built (an OdeError) leaves nothing
+// behind: ode_ holds each object as it is made, and its destructor frees them.
+HopperModel::HopperModel(const RobotSpec& spec, const InitialConditions& initial)
+    : bodies_(model_bodies(spec.leg_count())), ode_(std::make_unique<Ode>(spec)) {
+  ensure_ode_initialised();
+  Ode& o = *ode_;
+  o.world = dWorldCreate();
+  dWorldSetGravity(o.world, 0, 0, spec.world.gravity);
+  dWorldSetERP(o.world, spec.world.erp);
+  dWorldSetCFM(o.world, spec.world.cfm);
+  dWorldSetContactSurfaceLayer(o.world, spec.contact.surface_layer);
+  o.space = dSimpleSpaceCreate(nullptr);
+  o.contacts = dJointGroupCreate(0);
+  o.ground = dCreatePlane(o.space, 0, 0, 1, 0);
+  o.contact_buffer.resize(spec.contact.max_points);
 
   const Vec3 origin = {spec.body.position[0] + initial.position_offset[0],
                        spec.body.position[1] + initial.position_offset[1],
                        spec.body.position[2] + initial.position_offset[2]};
-  body_ = dBodyCreate(world_);
+  o.body = dBodyCreate(o.world);
   dMass body_mass;
   dMassSetBoxTotal(&body_mass, spec.body.mass, spec.body.size[0], spec.body.size[1], spec.body.size[2]);
-  dBodySetMass(body_, &body_mass);
-  dBodySetPosition(body_, origin[0], origin[1], origin[2]);
-  dBodySetAngularVel(body_, initial.body_angular_velocity[0], initial.body_angular_velocity[1],
+  dBodySetMass(o.body, &body_mass);
+  dBodySetPosition(o.body, origin[0], origin[1], origin[2]);
+  dBodySetAngularVel(o.body, initial.body_angular_velocity[0], initial.body_angular_velocity[1],
                      initial.body_angular_velocity[2]);
-  body_geom_ = dCreateBox(space_, spec.body.size[0], spec.body.size[1], spec.body.size[2]);
-  dGeomSetBody(body_geom_, body_);
+  o.body_geom = dCreateBox(o.space, spec.body.size[0], spec.body.size[1], spec.body.size[2]);
+  dGeomSetBody(o.body_geom, o.body);
 
   const double limit = spec.leg.angle_limit_deg * std::numbers::pi / 180;
   for (const Vec2& hip_offset : spec.hips) {
-    Leg leg;
+    Ode::Leg leg;
     const Vec3 hip = {origin[0] + hip_offset[0], origin[1] + hip_offset[1], origin[2]};
-    leg.leg = make_capsule_body(world_, spec.leg.mass, spec.leg.radius, spec.leg.length,
+    leg.leg = make_capsule_body(o.world, spec.leg.mass, spec.leg.radius, spec.leg.length,
                                 {hip[0], hip[1], hip[2] - spec.leg.length / 2});
-    leg.slider = make_capsule_body(world_, spec.slider.mass, spec.slider.radius, spec.slider.length,
+    leg.slider = make_capsule_body(o.world, spec.slider.mass, spec.slider.radius, spec.slider.length,
                                    {hip[0], hip[1], hip[2] - spec.slider.offset});
-    leg.leg_geom = dCreateCapsule(space_, spec.leg.radius, spec.leg.length);
+    leg.leg_geom = dCreateCapsule(o.space, spec.leg.radius, spec.leg.length);
     dGeomSetBody(leg.leg_geom, leg.leg);
-    leg.slider_geom = dCreateCapsule(space_, spec.slider.radius, spec.slider.length);
+    leg.slider_geom = dCreateCapsule(o.space, spec.slider.radius, spec.slider.length);
     dGeomSetBody(leg.slider_geom, leg.slider);
 
     // Hips attach (leg, body); the reverse falls at once (SPEC section 2).
     if (spec.dim == 2) {
-      leg.hip = dJointCreateHinge(world_, nullptr);
-      dJointAttach(leg.hip, leg.leg, body_);
+      leg.hip = dJointCreateHinge(o.world, nullptr);
+      dJointAttach(leg.hip, leg.leg, o.body);
       dJointSetHingeAnchor(leg.hip, hip[0], hip[1], hip[2]);
       dJointSetHingeAxis(leg.hip, 0, 1, 0);
       dJointSetHingeParam(leg.hip, dParamLoStop, -limit);
       dJointSetHingeParam(leg.hip, dParamHiStop, limit);
     } else {
-      leg.hip = dJointCreateUniversal(world_, nullptr);
-      dJointAttach(leg.hip, leg.leg, body_);
+      leg.hip = dJointCreateUniversal(o.world, nullptr);
+      dJointAttach(leg.hip, leg.leg, o.body);
       dJointSetUniversalAnchor(leg.hip, hip[0], hip[1], hip[2]);
       // ODE's defaults are axis 1 = x, axis 2 = y, and each set recomputes
       // the cross from both axes: a step through z keeps them apart, so
@@ -102,100 +132,95 @@ void HopperModel::build(const InitialConditions& initial) {
       dJointSetUniversalParam(leg.hip, dParamHiStop2, limit);
     }
     // Sliders attach (leg, slider) along +z: positive force lengthens the leg.
-    leg.prismatic = dJointCreateSlider(world_, nullptr);
+    leg.prismatic = dJointCreateSlider(o.world, nullptr);
     dJointAttach(leg.prismatic, leg.leg, leg.slider);
     dJointSetSliderAxis(leg.prismatic, 0, 0, 1);
     dJointSetSliderParam(leg.prismatic, dParamHiStop, spec.slider.upper_stop);
     dJointSetSliderParam(leg.prismatic, dParamLoStop, spec.slider.lower_stop);
     leg.lower_stop = spec.slider.lower_stop;
-    legs_.push_back(leg);
+    o.legs.push_back(leg);
   }
 }
 
-HopperModel::~HopperModel() { destroy(); }
+HopperModel::~HopperModel() = default;
 
-void HopperModel::destroy() {
-  if (contacts_) dJointGroupDestroy(contacts_);
-  if (space_) dSpaceDestroy(space_);  // destroys its geoms
-  if (world_) dWorldDestroy(world_);  // destroys bodies and joints
-  contacts_ = nullptr;
-  space_ = nullptr;
-  world_ = nullptr;
-}
-
-void HopperModel::near_callback(void* self, dGeomID a, dGeomID b) {
-  auto* model = static_cast<HopperModel*>(self);
+void HopperModel::Ode::near_callback(void* self, dGeomID a, dGeomID b) {
+  auto* ode = static_cast<Ode*>(self);
   // No exception may unwind through dSpaceCollide (the space would stay
   // locked, and destroying it would fail): collide() throws it afterwards.
   try {
-    model->handle_pair(a, b);
+    ode->handle_pair(a, b);
   } catch (const OdeError& e) {
-    if (model->collide_error_.empty()) model->collide_error_ = e.what();
+    if (ode->collide_error.empty()) ode->collide_error = e.what();
   }
 }
 
-void HopperModel::handle_pair(dGeomID a, dGeomID b) {
+void HopperModel::Ode::handle_pair(dGeomID a, dGeomID b) {
   // Robot parts never collide with each other: only with the ground.
-  if (a != ground_ && b != ground_) return;
-  dGeomID part = a == ground_ ? b : a;
-  int n = dCollide(part, ground_, static_cast<int>(contact_buffer_.size()), contact_buffer_.data(),
-                   sizeof(dContactGeom));
+  if (a != ground && b != ground) return;
+  dGeomID part = a == ground ? b : a;
+  int n = dCollide(part, ground, static_cast<int>(contact_buffer.size()), contact_buffer.data(), sizeof(dContactGeom));
   if (n <= 0) return;
-  if (part == body_geom_) body_contact_ = true;
-  for (size_t i = 0; i < legs_.size(); ++i)
-    if (part == legs_[i].slider_geom) foot_contact_[i] = true;
+  if (part == body_geom) body_contact = true;
+  for (size_t i = 0; i < legs.size(); ++i)
+    if (part == legs[i].slider_geom) foot_contact[i] = true;
 
-  dBodyID body = dGeomGetBody(part);
+  dBodyID part_body = dGeomGetBody(part);
   for (int i = 0; i < n; ++i) {
     dContact contact{};
     contact.surface.mode = dContactBounce;
-    contact.surface.mu = std::isinf(spec_.contact.friction) ? dInfinity : spec_.contact.friction;
-    contact.surface.bounce = spec_.contact.bounce;
+    contact.surface.mu = std::isinf(spec.contact.friction) ? dInfinity : spec.contact.friction;
+    contact.surface.bounce = spec.contact.bounce;
     contact.surface.bounce_vel = 0;
-    if (spec_.contact.soft_cfm > 0) {
+    if (spec.contact.soft_cfm > 0) {
       contact.surface.mode |= dContactSoftCFM;
-      contact.surface.soft_cfm = spec_.contact.soft_cfm;
+      contact.surface.soft_cfm = spec.contact.soft_cfm;
     }
-    contact.geom = contact_buffer_[i];
-    dJointID joint = dJointCreateContact(world_, contacts_, &contact);
-    dJointAttach(joint, body, nullptr);
+    contact.geom = contact_buffer[i];
+    dJointID joint = dJointCreateContact(world, contacts, &contact);
+    dJointAttach(joint, part_body, nullptr);
   }
 }
 
 void HopperModel::collide() {
-  foot_contact_.fill(false);
-  body_contact_ = false;
-  dSpaceCollide(space_, this, &HopperModel::near_callback);
-  if (!collide_error_.empty()) throw OdeError(collide_error_);
+  Ode& o = *ode_;
+  if (o.contacts_pending) dJointGroupEmpty(o.contacts);  // a fall ended the last step before it integrated
+  o.foot_contact.fill(false);
+  o.body_contact = false;
+  dSpaceCollide(o.space, &o, &Ode::near_callback);
+  o.contacts_pending = true;
+  if (!o.collide_error.empty()) throw OdeError(o.collide_error);
 }
 
 Sensors HopperModel::read_sensors(double time) const {
+  const Ode& o = *ode_;
   Sensors s;
   s.time = time;
-  const dReal* p = dBodyGetPosition(body_);
+  const dReal* p = dBodyGetPosition(o.body);
   s.body_position = {p[0], p[1], p[2]};
-  s.body_rotation = rotation_from_ode(dBodyGetRotation(body_));
-  s.body_contact = body_contact_;
-  s.leg_count = static_cast<int>(legs_.size());
-  for (size_t i = 0; i < legs_.size(); ++i) {
-    const Leg& leg = legs_[i];
+  s.body_rotation = rotation_from_ode(dBodyGetRotation(o.body));
+  s.body_contact = o.body_contact;
+  s.leg_count = static_cast<int>(o.legs.size());
+  for (size_t i = 0; i < o.legs.size(); ++i) {
+    const Ode::Leg& leg = o.legs[i];
     LegSensors& out = s.legs[i];
-    if (spec_.dim == 2) {
+    if (o.spec.dim == 2) {
       out.hip_angle = {dJointGetHingeAngle(leg.hip), 0.0};
     } else {
       out.hip_angle = {dJointGetUniversalAngle1(leg.hip), dJointGetUniversalAngle2(leg.hip)};
     }
     out.slider_position = dJointGetSliderPosition(leg.prismatic);
-    out.foot_contact = foot_contact_[i];
+    out.foot_contact = o.foot_contact[i];
   }
   return s;
 }
 
 void HopperModel::apply(const Command& command) {
-  for (size_t i = 0; i < legs_.size(); ++i) {
-    Leg& leg = legs_[i];
+  Ode& o = *ode_;
+  for (size_t i = 0; i < o.legs.size(); ++i) {
+    Ode::Leg& leg = o.legs[i];
     const LegCommand& c = command.legs[i];
-    if (spec_.dim == 2)
+    if (o.spec.dim == 2)
       dJointAddHingeTorque(leg.hip, c.hip_torque[kAxisY]);
     else
       dJointAddUniversalTorques(leg.hip, c.hip_torque[kAxisY], c.hip_torque[kAxisX]);
@@ -208,14 +233,18 @@ void HopperModel::apply(const Command& command) {
 }
 
 void HopperModel::step() {
-  dWorldStep(world_, spec_.sim.step);
-  dJointGroupEmpty(contacts_);
+  Ode& o = *ode_;
+  dWorldStep(o.world, o.spec.sim.step);
+  dJointGroupEmpty(o.contacts);
+  o.contacts_pending = false;
 }
 
 BodyPoses HopperModel::poses() const {
+  // The order model_bodies() names: the body, then each leg and its slider.
+  const Ode& o = *ode_;
   BodyPoses out;
-  out.poses[out.count++] = pose_of(body_);
-  for (const Leg& leg : legs_) {
+  out.poses[out.count++] = pose_of(o.body);
+  for (const Ode::Leg& leg : o.legs) {
     out.poses[out.count++] = pose_of(leg.leg);
     out.poses[out.count++] = pose_of(leg.slider);
   }
@@ -223,7 +252,7 @@ BodyPoses HopperModel::poses() const {
 }
 
 Vec3 HopperModel::body_linear_velocity() const {
-  const dReal* v = dBodyGetLinearVel(body_);
+  const dReal* v = dBodyGetLinearVel(ode_->body);
   return {v[0], v[1], v[2]};
 }
 

@@ -45,10 +45,7 @@ bool Simulation::advance(StepObserver* observer) {
   check_fall(e);
   output_ = fall_.fell ? ControllerOutput{} : controller_->update(e);
   if (observer) observer->on_step(*this);
-  if (fall_.fell) {
-    dJointGroupEmpty(model_.contact_group());
-    return false;
-  }
+  if (fall_.fell) return false;  // the model discards the step's contacts itself
   model_.apply(output_.command);
   model_.step();
   ++steps_;

@@ -20,18 +20,12 @@ void add(std::vector<TelemetryColumn>& columns, std::string name, std::string un
 
 const char* kPoseFields[7] = {"x", "y", "z", "qw", "qx", "qy", "qz"};
 
-std::string body_name(int index) {
-  if (index == 0) return "body";
-  int leg = (index - 1) / 2 + 1;
-  return ((index - 1) % 2 == 0 ? "leg" : "slider") + std::to_string(leg);
-}
-
 }  // namespace
 
 std::vector<std::string> pose_column_names(int leg_count) {
   std::vector<std::string> names;
-  for (int b = 0; b < 1 + 2 * leg_count; ++b)
-    for (const char* field : kPoseFields) names.push_back(body_name(b) + "_" + field);
+  for (const ModelBody& body : model_bodies(leg_count))
+    for (const char* field : kPoseFields) names.push_back(body.name + "_" + field);
   return names;
 }
 
@@ -151,6 +145,7 @@ long parse_telemetry_log(std::istream& in, const std::string& path, int leg_coun
     while (std::getline(fields, name, ',')) header.push_back(name);
   }
   std::vector<std::string> wanted = pose_column_names(leg_count);
+  const int body_count = static_cast<int>(wanted.size() / 7);
   wanted.insert(wanted.begin(), "t");
   std::vector<int> index;
   for (const auto& name : wanted) {
@@ -181,7 +176,7 @@ long parse_telemetry_log(std::istream& in, const std::string& path, int leg_coun
     if (rows > 0 && !(t > last_time))
       throw InputError(path + ":" + std::to_string(line_number) + ": time t must increase from row to row");
     BodyPoses poses;
-    poses.count = 1 + 2 * leg_count;
+    poses.count = body_count;
     for (int b = 0; b < poses.count; ++b) {
       for (int f = 0; f < 3; ++f) poses.poses[b].position[f] = values[index[1 + 7 * b + f]];
       double wxyz[4];

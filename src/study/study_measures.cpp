@@ -52,7 +52,10 @@ double foot_reach(const RobotSpec& spec) {
 }
 
 StudyMeasures::StudyMeasures(const RobotSpec& spec, double window_start_s)
-    : spec_(spec), window_start_(window_start_s), feet_(static_cast<size_t>(spec.leg_count())) {}
+    : spec_(spec), window_start_(window_start_s), feet_(static_cast<size_t>(spec.leg_count())) {
+  const std::vector<ModelBody> bodies = model_bodies(spec.leg_count());
+  for (int i = 0; i < spec.leg_count(); ++i) feet_[static_cast<size_t>(i)].slider = body_index(bodies, BodyRole::Slider, i);
+}
 
 void StudyMeasures::on_step(const Simulation& sim) {
   const Estimate& e = sim.estimate();
@@ -71,7 +74,7 @@ void StudyMeasures::on_step(const Simulation& sim) {
       if (!have_poses) poses = sim.poses(), have_poses = true;
       foot.in_stance = true;
       foot.touchdown_t = t;
-      foot.touchdown_offset = foot_tip_x(poses.poses[static_cast<size_t>(2 + 2 * i)], spec_) - e.position[0];
+      foot.touchdown_offset = foot_tip_x(poses.poses[static_cast<size_t>(foot.slider)], spec_) - e.position[0];
       foot.touchdown_speed = e.velocity[0];
     } else if (leg.edge.liftoff) {
       if (foot.in_stance && foot.touchdown_t >= window_start_ - 1e-9) {

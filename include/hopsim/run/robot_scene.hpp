@@ -2,7 +2,7 @@
 // poses of one step (live from the model, or read back from a log).
 #pragma once
 
-#include "hopsim/model/model.hpp"
+#include "hopsim/model/model_bodies.hpp"
 #include "hopsim/spec/robot_spec.hpp"
 #include "hopsim/render/scene.hpp"
 

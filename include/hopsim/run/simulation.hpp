@@ -49,7 +49,7 @@ class Simulation {
   BodyPoses poses() const { return model_.poses(); }
   const FallInfo& fall() const { return fall_; }
   const Controller& controller() const { return *controller_; }
-  HopperModel& model() { return model_; }
+  const std::vector<ModelBody>& bodies() const { return model_.bodies(); }  // in the order of poses()
 
  private:
   bool advance(StepObserver* observer);

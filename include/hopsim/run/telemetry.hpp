@@ -30,7 +30,7 @@ struct TelemetryColumn {
 
 std::vector<TelemetryColumn> telemetry_columns(int leg_count);
 
-// Names of the pose columns of body i of BodyPoses (x, y, z, qw, qx, qy, qz).
+// The pose columns (x, y, z, qw, qx, qy, qz) of each of the model's bodies, by its name, in BodyPoses order.
 std::vector<std::string> pose_column_names(int leg_count);
 
 // Writes rows to a stream the caller owns; values in shortest round-trip form.

@@ -35,6 +35,7 @@ class StudyMeasures final : public StepObserver {
 
  private:
   struct FootState {
+    int slider = 0;  // the model's body index of this foot's slider
     bool in_stance = false;
     double touchdown_t = 0, touchdown_offset = 0, touchdown_speed = 0;
     bool in_flight = false, settled = false;
