@@ -22,7 +22,7 @@
 #include "hopsim/io/toml_schema.hpp"
 #include "hopsim/model/ode_runtime.hpp"
 #include "hopsim/render/frame_recorder.hpp"
-#include "hopsim/run/robot_scene.hpp"
+#include "hopsim/run/robot_registry.hpp"
 #include "hopsim/spec/robot_spec.hpp"
 #include "hopsim/run/run.hpp"
 #include "hopsim/run/summary.hpp"
@@ -67,17 +67,20 @@ struct Options {
   std::string replay_path;
 };
 
-// Renders the states a run (or a log) offers as frames at the chosen rate.
+// Renders the states a run (or a log) offers as frames at the chosen rate,
+// with the scene of the spec's registered robot.
 class FrameObserver final : public StepObserver {
  public:
-  FrameObserver(const RobotSpec& spec, FrameRecorder& recorder) : spec_(spec), recorder_(recorder) {}
+  FrameObserver(const RobotSpec& spec, FrameRecorder& recorder)
+      : spec_(spec), scene_(registered_robot(spec.kind).scene), recorder_(recorder) {}
   void on_step(const Simulation& sim) override { offer(sim.time(), sim.poses()); }
   void offer(double t, const BodyPoses& poses) {
-    while (recorder_.due(t, spec_.sim.step)) recorder_.record(robot_scene(spec_, poses, t));
+    while (recorder_.due(t, spec_.sim.step)) recorder_.record(scene_(spec_, poses, t));
   }
 
  private:
   const RobotSpec& spec_;
+  SceneBuilder scene_;
   FrameRecorder& recorder_;
 };
 
@@ -189,7 +192,7 @@ void check_replay_log(const std::string& path, const RobotSpec& spec) {
 }
 
 // Frames from a telemetry log, no physics: the same scenes the live run drew.
-int replay(const RobotProgram& program, const Options& o, const RobotSpec& spec, FrameRecorderOptions frames) {
+int replay(const RobotEntry& program, const Options& o, const RobotSpec& spec, FrameRecorderOptions frames) {
   std::ifstream log = open_replay_log(o.replay_path);
   FrameRecorder recorder(frames);
   FrameObserver observer(spec, recorder);
@@ -199,7 +202,7 @@ int replay(const RobotProgram& program, const Options& o, const RobotSpec& spec,
   FrameStats stats = recorder.finish();
   if (stop_signal) return 128 + stop_signal;
   if (!o.quiet)
-    std::printf("%s: replayed %s: %ld rows, %d frames, render %.3f s, encode %.3f s\n", program.name.c_str(),
+    std::printf("%s: replayed %s: %ld rows, %d frames, render %.3f s, encode %.3f s\n", program.kind.name.c_str(),
                 o.replay_path.c_str(), rows, stats.frames, stats.render_s, stats.encode_s);
   return kExitOk;
 }
@@ -207,20 +210,20 @@ int replay(const RobotProgram& program, const Options& o, const RobotSpec& spec,
 // --list-keys and --list-columns: what the loaded robot's file holds and its telemetry logs.
 int print_listing(const Options& o, const RobotSpec& spec) {
   if (o.list_keys && o.list_columns) throw InputError("--list-keys: give either --list-keys or --list-columns, not both");
-  const std::vector<KeyRule> keys = robot_key_rules(spec.kind);
+  const std::vector<KeyRule> keys = robot_key_rules(registered_robot(spec.kind).kind, robot_kinds());
   const std::vector<TelemetryColumn> columns = telemetry_columns(spec.leg_count());
-  const std::string text = o.list_keys ? (o.json ? key_listing_json(spec.name, to_string(spec.kind), keys) : key_listing(keys))
+  const std::string text = o.list_keys ? (o.json ? key_listing_json(spec.name, spec.kind, keys) : key_listing(keys))
                                        : (o.json ? column_listing_json(columns) : column_listing(columns));
   std::fputs(text.c_str(), stdout);
   return kExitOk;
 }
 
-int run(const RobotProgram& program, const Options& o) {
+int run(const RobotEntry& program, const Options& o) {
   const std::string robot_path =
-      o.robot_file.empty() ? robot_file_path(program.robot_file(o.dim, o.gait)) : o.robot_file;
+      o.robot_file.empty() ? robot_file_path(default_robot_file(program, o.dim)) : o.robot_file;
   std::vector<Override> overrides;
   for (const auto& s : o.sets) overrides.push_back(parse_override(s));
-  const RobotSpec spec = load_robot_spec(robot_path, overrides, o.gait);
+  const RobotSpec spec = load_robot(robot_path, overrides, o.gait);
   if (spec.dim != o.dim && o.robot_file.empty())
     throw InputError(robot_path + ": robot.dim is " + std::to_string(spec.dim) + " but --dim is " + std::to_string(o.dim));
   if (o.json && !o.list_keys && !o.list_columns) throw InputError("--json: give it with --list-keys or --list-columns");
@@ -250,7 +253,7 @@ int run(const RobotProgram& program, const Options& o) {
   RunRequest request;
   request.command = command;
   if (o.perturb_seed) request.initial = perturbed_start(spec.dim, static_cast<std::uint64_t>(*o.perturb_seed), o.perturb_amplitude);
-  if (!program.gaits.empty()) request.gait = o.gait;
+  if (!program.kind.gaits.empty()) request.gait = o.gait;
   request.duration_s = o.duration;
 
   std::signal(SIGINT, request_stop);
@@ -267,7 +270,8 @@ int run(const RobotProgram& program, const Options& o) {
   if (recorder) frame_stats = recorder->finish();  // every queued frame written whole, even when interrupted
   if (outcome.interrupted) {
     if (csv) csv->commit_partial();  // every row written so far is whole
-    std::fprintf(stderr, "%s: interrupted at t = %.3f s; outputs closed\n", program.name.c_str(), outcome.simulated_s);
+    std::fprintf(stderr, "%s: interrupted at t = %.3f s; outputs closed\n", program.kind.name.c_str(),
+                 outcome.simulated_s);
     return 128 + stop_signal;
   }
   Summary& summary = outcome.summary;
@@ -282,21 +286,30 @@ int run(const RobotProgram& program, const Options& o) {
 
 }  // namespace
 
-int run_robot_program(const RobotProgram& program, int argc, char** argv) {
-  CLI::App app(program.description, program.name);
+int run_robot_program(const std::string& name, int argc, char** argv) {
+  const RobotEntry* found = nullptr;
+  try {
+    found = &registered_robot(name);
+  } catch (const InputError& e) {  // a program built for a robot.kind with no registry row
+    std::fprintf(stderr, "%s: internal error: %s\n", name.c_str(), e.what());
+    return kExitEnvironment;
+  }
+  const RobotEntry& program = *found;
+  const RobotKind& kind = program.kind;
+  CLI::App app(program.description, kind.name);
   app.get_formatter()->column_width(34);
   Options o;
-  o.dim = program.dims.front();
-  if (!program.gaits.empty()) o.gait = program.gaits.front();
+  o.dim = kind.dims.front();
+  if (!kind.gaits.empty()) o.gait = kind.gaits.front();
 
-  if (program.dims.size() > 1)
+  if (kind.dims.size() > 1)
     app.add_option("--dim", o.dim, "2 (planar) or 3 (default " + std::to_string(o.dim) + ")")
-        ->check(CLI::IsMember(program.dims));
-  if (!program.gaits.empty())
-    app.add_option("--gait", o.gait, join(program.gaits) + " (default " + o.gait + ")" + program.gait_note)
-        ->check(CLI::IsMember(program.gaits));
-  app.add_option("--robot", o.robot_file, "robot file (default robots/" + program.robot_file(o.dim, o.gait) +
-                                              " for the chosen --dim" + std::string(program.gaits.empty() ? "" : "/--gait") + ")");
+        ->check(CLI::IsMember(kind.dims));
+  if (!kind.gaits.empty())
+    app.add_option("--gait", o.gait, join(kind.gaits) + " (default " + o.gait + ")" + program.gait_note)
+        ->check(CLI::IsMember(kind.gaits));
+  app.add_option("--robot", o.robot_file, "robot file (default robots/" + default_robot_file(program, o.dim) +
+                                              " for the chosen --dim" + std::string(kind.gaits.empty() ? "" : "/--gait") + ")");
   app.add_option("--duration", o.duration, "simulated seconds (default 10)");
   app.add_option("--speed", o.speed, "forward speed command in m/s (default: the file's controller.max_speed)");
   app.add_option("--velocity", o.velocity, "3D only: velocity command VX,VY in m/s")->delimiter(',')->expected(2);
@@ -327,20 +340,20 @@ int run_robot_program(const RobotProgram& program, int argc, char** argv) {
   app.footer(
       "Exit codes: 0 the run completed (fallen or not), 1 the environment failed (e.g. an output "
       "cannot be written), 2 bad input, 130/143 interrupted by SIGINT/SIGTERM.");
-  if (auto exit_code = parse_command_line(app, argc, argv, program.name)) return *exit_code;
+  if (auto exit_code = parse_command_line(app, argc, argv, kind.name)) return *exit_code;
   try {
     return run(program, o);
   } catch (const InputError& e) {
-    std::fprintf(stderr, "%s: %s\n", program.name.c_str(), e.what());
+    std::fprintf(stderr, "%s: %s\n", kind.name.c_str(), e.what());
     return kExitInput;
   } catch (const EnvironmentError& e) {
-    std::fprintf(stderr, "%s: %s\n", program.name.c_str(), e.what());
+    std::fprintf(stderr, "%s: %s\n", kind.name.c_str(), e.what());
     return kExitEnvironment;
   } catch (const OdeError& e) {  // while building the robot; in a step it is a fall
-    std::fprintf(stderr, "%s: ODE cannot build this robot: %s\n", program.name.c_str(), e.what());
+    std::fprintf(stderr, "%s: ODE cannot build this robot: %s\n", kind.name.c_str(), e.what());
     return kExitEnvironment;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s: internal error: %s\n", program.name.c_str(), e.what());
+    std::fprintf(stderr, "%s: internal error: %s\n", kind.name.c_str(), e.what());
     return kExitEnvironment;
   }
 }

@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "hopsim/model/ode_runtime.hpp"
-
+#include "hopsim/run/robot_registry.hpp"  // make_controller
 #include "hopsim/spec/gait.hpp"
 
 namespace hopsim {

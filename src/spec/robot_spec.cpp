@@ -12,22 +12,17 @@
 
 #include "hopsim/core/errors.hpp"
 #include "hopsim/io/toml_schema.hpp"
-#include "hopsim/spec/gait.hpp"
 
 namespace hopsim {
 namespace {
 
-constexpr unsigned kMonopod = 1, kBiped = 2, kQuadruped = 4, kAll = 7;
+// The rows' key groups (robot_kind.hpp): a kind's files hold the keys of its groups.
+constexpr KeyGroups kAll = static_cast<KeyGroups>(KeyGroup::Common);
+constexpr KeyGroups kMonopodThrust = static_cast<KeyGroups>(KeyGroup::MonopodThrust);
+constexpr KeyGroups kAlternatingLegs = static_cast<KeyGroups>(KeyGroup::AlternatingLegs);
+constexpr KeyGroups kVirtualLegs = static_cast<KeyGroups>(KeyGroup::VirtualLegs);
+constexpr KeyGroups kAnyGroup = ~0u;
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-unsigned kind_bit(RobotKind kind) {
-  switch (kind) {
-    case RobotKind::Monopod: return kMonopod;
-    case RobotKind::Biped: return kBiped;
-    case RobotKind::Quadruped: return kQuadruped;
-  }
-  return 0;
-}
 
 using NumberField = double* (*)(RobotSpec&);
 using IntField = int* (*)(RobotSpec&);
@@ -39,7 +34,7 @@ using Field = std::variant<NumberField, IntField, Vec3Field, StringField, HipsFi
 // A schema row and where its value goes in a RobotSpec.
 struct RobotKey {
   KeyRule rule;
-  unsigned kinds;  // robots whose files hold it
+  KeyGroups group;  // the key group it belongs to
   Field field;
 };
 
@@ -62,8 +57,8 @@ constexpr Range kCutoff{1e-3, 1e4};    // Hz (and below the Nyquist rate)
 const std::vector<RobotKey>& robot_schema() {
   static const std::vector<RobotKey> rows = {
       {{"robot.name", String, "", "name in summaries, telemetry and frames"}, kAll, HOPSIM_FIELD(std::string, name)},
-      {{"robot.kind", String, "", "which robot: decides the keys and the controller", {}, {},
-        {"monopod", "biped", "quadruped"}}, kAll, StringField{}},
+      // Its choices are the loader's kinds (schema_for).
+      {{"robot.kind", String, "", "which robot: decides the keys and the controller"}, kAll, StringField{}},
       {{"robot.dim", Integer, "", "2: planar, hinge hips about y; 3: universal hips", {}, {}, {"2", "3"}}, kAll,
        HOPSIM_FIELD(int, dim)},
       {{"hips.positions", VectorList, "m", "(x, y) of each hip from the body centre, one per leg", any_finite(), closed(-10, 10), {}, 2},
@@ -92,7 +87,7 @@ const std::vector<RobotKey>& robot_schema() {
       {{"slider.lower_stop", Number, "m", "slider joint's lower stop (positive: longer leg)", any_finite(), kStop}, kAll,
        HOPSIM_FIELD(double, slider.lower_stop)},
       {{"slider.middle_stop", Number, "m", "lower stop while the active leg stands", any_finite(), kStop},
-       kBiped | kQuadruped, HOPSIM_FIELD(double, slider.middle_stop)},
+       kAlternatingLegs, HOPSIM_FIELD(double, slider.middle_stop)},
       {{"slider.upper_stop", Number, "m", "slider joint's upper stop; r of eq. 2.2 is leg.length plus this",
         any_finite(), kStop}, kAll, HOPSIM_FIELD(double, slider.upper_stop)},
       {{"slider.color", Vector, "", "slider colour, red green blue", closed(0, 1), {}, {}, 3}, kAll,
@@ -116,21 +111,21 @@ const std::vector<RobotKey>& robot_schema() {
       {{"controller.ground_time", Number, "s", "stance time assumed before the first stance is measured",
         positive(), closed(1e-3, 10)}, kAll, HOPSIM_FIELD(double, controller.ground_time)},
       {{"controller.thrust_offset", Number, "m", "added to the slider position in the extension thrust",
-        non_negative(), closed(0, 1)}, kMonopod, HOPSIM_FIELD(double, controller.thrust_offset)},
+        non_negative(), closed(0, 1)}, kMonopodThrust, HOPSIM_FIELD(double, controller.thrust_offset)},
       {{"controller.extension_force", Number, "N", "extra slider push while a stance leg extends", non_negative(), kForce},
-       kBiped | kQuadruped, HOPSIM_FIELD(double, controller.extension_force)},
+       kAlternatingLegs, HOPSIM_FIELD(double, controller.extension_force)},
       {{"controller.retraction_force", Number, "N", "slider force that lifts a leg (negative)", non_positive(), closed(-1e5, 0)},
-       kBiped | kQuadruped, HOPSIM_FIELD(double, controller.retraction_force)},
+       kAlternatingLegs, HOPSIM_FIELD(double, controller.retraction_force)},
       {{"controller.flight_force_limit", Number, "N", "cap on a flying leg's extension force", positive(), kForce},
-       kQuadruped, HOPSIM_FIELD(double, controller.flight_force_limit)},
+       kVirtualLegs, HOPSIM_FIELD(double, controller.flight_force_limit)},
       {{"controller.kx5", Number, "N s", "3D stance speed term about x (eq. 5.15's k_x5)", non_negative(), kDamping},
-       kQuadruped, HOPSIM_FIELD(double, controller.kx5)},
-      {{"controller.yaw_kp", Number, "N m/rad", "stance yaw servo stiffness", non_negative(), kStiffness}, kQuadruped,
+       kVirtualLegs, HOPSIM_FIELD(double, controller.kx5)},
+      {{"controller.yaw_kp", Number, "N m/rad", "stance yaw servo stiffness", non_negative(), kStiffness}, kVirtualLegs,
        HOPSIM_FIELD(double, controller.yaw_kp)},
-      {{"controller.yaw_kd", Number, "N m s/rad", "stance yaw servo damping", non_negative(), kDamping}, kQuadruped,
+      {{"controller.yaw_kd", Number, "N m s/rad", "stance yaw servo damping", non_negative(), kDamping}, kVirtualLegs,
        HOPSIM_FIELD(double, controller.yaw_kd)},
       {{"controller.pitch_torque_limit", Number, "N m", "stance attitude torque about y saturates here (inf: none)",
-        {0, kInf, true, false, true}, {0, 1e5, false, false, true}}, kQuadruped, HOPSIM_FIELD(double, controller.pitch_torque_limit)},
+        {0, kInf, true, false, true}, {0, 1e5, false, false, true}}, kVirtualLegs, HOPSIM_FIELD(double, controller.pitch_torque_limit)},
       {{"estimator.velocity_cutoff_hz", Number, "Hz",
         "corner of the differentiating velocity filter; below 1/(2 sim.step)", positive(), kCutoff}, kAll,
        HOPSIM_FIELD(double, estimator.velocity_cutoff_hz)},
@@ -166,11 +161,15 @@ const std::vector<RobotKey>& robot_schema() {
 
 #undef HOPSIM_FIELD
 
-// The rules a file of these kinds holds, in schema order.
-TomlSchema schema_for(unsigned kinds) {
+// The rules of these key groups, in schema order; robot.kind's choices are the kinds' names.
+TomlSchema schema_for(KeyGroups groups, RobotKinds kinds) {
   std::vector<KeyRule> rules;
-  for (const auto& row : robot_schema())
-    if (row.kinds & kinds) rules.push_back(row.rule);
+  for (const auto& row : robot_schema()) {
+    if (!(row.group & groups)) continue;
+    rules.push_back(row.rule);
+    if (row.rule.key == "robot.kind")
+      for (const RobotKind& kind : kinds) rules.back().choices.push_back(kind.name);
+  }
   return TomlSchema(std::move(rules));
 }
 
@@ -244,12 +243,6 @@ void apply_override(toml::table& table, const Override& override_entry, const st
   insert_at_path(table, override_entry.key, *parsed.get("value"), context, file);
 }
 
-RobotKind kind_from(const std::string& name) {
-  if (name == "biped") return RobotKind::Biped;
-  if (name == "quadruped") return RobotKind::Quadruped;
-  return RobotKind::Monopod;
-}
-
 std::string show(double v) {
   std::ostringstream out;
   out.precision(10);
@@ -257,12 +250,17 @@ std::string show(double v) {
   return out.str();
 }
 
-void check_relations(const RobotSpec& spec, const ValueOrigin& origin) {
+bool holds_key(const RobotKind& kind, const std::string& key) {
+  const RobotKey* row = find_row(key);
+  return row && (row->group & kind.key_groups);
+}
+
+void check_relations(const RobotSpec& spec, const RobotKind& kind, const ValueOrigin& origin) {
   const SliderSpec& s = spec.slider;
   if (s.lower_stop > s.upper_stop)
     origin.fail("slider.lower_stop", "must be <= slider.upper_stop (" + show(s.upper_stop) + "), got " +
                                           show(s.lower_stop));
-  if (spec.kind != RobotKind::Monopod && (s.middle_stop < s.lower_stop || s.middle_stop > s.upper_stop))
+  if (holds_key(kind, "slider.middle_stop") && (s.middle_stop < s.lower_stop || s.middle_stop > s.upper_stop))
     origin.fail("slider.middle_stop", "must lie in [slider.lower_stop, slider.upper_stop] = [" +
                                           show(s.lower_stop) + ", " + show(s.upper_stop) + "], got " +
                                           show(s.middle_stop));
@@ -273,32 +271,31 @@ void check_relations(const RobotSpec& spec, const ValueOrigin& origin) {
       origin.fail(key, "must be below the Nyquist rate 1/(2*sim.step) = " + show(nyquist_hz) + " Hz, got " +
                            show(value));
   }
-  size_t expected_legs = spec.kind == RobotKind::Monopod ? 1 : spec.kind == RobotKind::Biped ? 2 : 4;
-  if (spec.hips.size() != expected_legs)
-    origin.fail("hips.positions", std::string("a ") + to_string(spec.kind) + " has " +
-                                      std::to_string(expected_legs) + " hips, got " +
+  if (spec.leg_count() != kind.leg_count)
+    origin.fail("hips.positions", "a " + kind.name + " has " + std::to_string(kind.leg_count) + " hips, got " +
                                       std::to_string(spec.hips.size()));
-  if (spec.kind == RobotKind::Biped && spec.dim != 2)
-    origin.fail("robot.dim", "the biped is planar: must be 2, got " + std::to_string(spec.dim));
+  if (!runs_in(kind, spec.dim)) origin.fail("robot.dim", dim_rule(kind) + ", got " + std::to_string(spec.dim));
 }
 
-// A quadruped's file may hold [gait.<name>.<section>] tables: values of
+// A file of a kind with gaits (the quadruped's) may hold [gait.<name>.<section>] tables: values of
 // <section> that one gait runs with. Every gait's table is checked; the chosen
 // gait's values replace the file's (a --set of the same key still wins). The
 // gait tables then leave the table, so they are not robot keys.
-void apply_gait_section(toml::table& table, RobotKind kind, const std::string& gait, const ValueOrigin& origin) {
+void apply_gait_section(toml::table& table, const RobotKind& kind, RobotKinds kinds, const std::string& gait,
+                        const ValueOrigin& origin) {
   toml::node* gaits_node = table.get("gait");
   if (!gaits_node) return;
   const toml::table* gaits = gaits_node->as_table();
-  if (kind != RobotKind::Quadruped || !gaits)
-    throw InputError(origin.file() + ": gait: only a quadruped's file has gait sections ([gait.<name>.<section>])");
-  const TomlSchema schema = schema_for(kind_bit(kind));
+  if (kind.gaits.empty() || !gaits)
+    throw InputError(origin.file() + ": gait: only a " + kinds_with_gaits(kinds) +
+                     "'s file has gait sections ([gait.<name>.<section>])");
+  const TomlSchema schema = schema_for(kind.key_groups, kinds);
   std::vector<std::pair<std::string, const toml::node*>> chosen;
   for (const auto& [name_key, section] : *gaits) {
     const std::string name(name_key.str());
     const std::string prefix = "gait." + name;
     try {
-      gait_named(name);
+      check_gait(kind, name);
     } catch (const InputError& e) {
       throw InputError(origin.file() + ": " + prefix + ": " + e.what());
     }
@@ -325,20 +322,13 @@ void apply_gait_section(toml::table& table, RobotKind kind, const std::string& g
 
 }  // namespace
 
-const char* to_string(RobotKind kind) {
-  switch (kind) {
-    case RobotKind::Monopod: return "monopod";
-    case RobotKind::Biped: return "biped";
-    case RobotKind::Quadruped: return "quadruped";
-  }
-  return "?";
+std::vector<KeyRule> robot_key_rules(const RobotKind& kind, RobotKinds kinds) {
+  return schema_for(kind.key_groups, kinds).rules();
 }
 
-std::vector<KeyRule> robot_key_rules(RobotKind kind) { return schema_for(kind_bit(kind)).rules(); }
-
-std::vector<std::string> robot_keys(RobotKind kind) {
+std::vector<std::string> robot_keys(const RobotKind& kind) {
   std::vector<std::string> keys;
-  for (const auto& rule : robot_key_rules(kind)) keys.push_back(rule.key);
+  for (const auto& rule : robot_key_rules(kind, {})) keys.push_back(rule.key);
   return keys;
 }
 
@@ -349,13 +339,13 @@ Override parse_override(const std::string& key_equals_value) {
   return {key_equals_value.substr(0, eq), key_equals_value.substr(eq + 1)};
 }
 
-RobotSpec parse_robot_spec(const std::string& toml_text, const std::string& source_name,
+RobotSpec parse_robot_spec(const std::string& toml_text, const std::string& source_name, RobotKinds kinds,
                            const std::vector<Override>& overrides, const std::string& gait) {
   ValueOrigin origin(source_name);
   toml::table table = parse_toml(toml_text, source_name);
 
   // The kind decides which keys belong; read it (after any override) first.
-  const TomlSchema every_key = schema_for(kAll);
+  const TomlSchema every_key = schema_for(kAnyGroup, kinds);
   for (const auto& o : overrides) {
     if (!every_key.find(o.key))
       throw InputError("--set " + o.key + "=" + o.value + ": unknown key for robot file " + source_name + " (" +
@@ -367,29 +357,32 @@ RobotSpec parse_robot_spec(const std::string& toml_text, const std::string& sour
   RobotSpec spec;
   spec.source = source_name;
   const KeyRule& kind_rule = *every_key.find("robot.kind");
-  spec.kind = kind_from(read_string(required(table, kind_rule, origin), kind_rule, origin));
-  const unsigned kinds = kind_bit(spec.kind);
+  spec.kind = read_string(required(table, kind_rule, origin), kind_rule, origin);
+  const RobotKind* found = find_kind(kinds, spec.kind);  // robot.kind's choices are the kinds' names
+  if (!found) origin.fail("robot.kind", "no robot kinds to load \"" + spec.kind + "\" as");  // a caller's empty kinds
+  const RobotKind& kind = *found;
 
-  if (spec.kind == RobotKind::Quadruped) {
-    spec.gait = gait.empty() ? gait_names().front() : gait;
+  if (!kind.gaits.empty()) {
+    spec.gait = gait.empty() ? kind.gaits.front() : gait;
     try {
-      gait_named(spec.gait);
+      check_gait(kind, spec.gait);
     } catch (const InputError& e) {
       throw InputError(source_name + ": " + e.what());
     }
   } else if (!gait.empty()) {
-    throw InputError(source_name + ": gait \"" + gait + "\": only a quadruped has gaits");
+    throw InputError(source_name + ": gait \"" + gait + "\": only a " + kinds_with_gaits(kinds) + " has gaits");
   }
-  apply_gait_section(table, spec.kind, spec.gait, origin);
+  apply_gait_section(table, kind, kinds, spec.gait, origin);
 
-  schema_for(kinds).check_known_keys(table, origin, std::string(" for a ") + to_string(spec.kind));
+  schema_for(kind.key_groups, kinds).check_known_keys(table, origin, " for a " + kind.name);
   for (const auto& row : robot_schema())
-    if (row.kinds & kinds) assign(spec, row, required(table, row.rule, origin), origin);
-  check_relations(spec, origin);
+    if (row.group & kind.key_groups) assign(spec, row, required(table, row.rule, origin), origin);
+  check_relations(spec, kind, origin);
   return spec;
 }
 
-RobotSpec load_robot_spec(const std::string& path, const std::vector<Override>& overrides, const std::string& gait) {
+RobotSpec load_robot_spec(const std::string& path, RobotKinds kinds, const std::vector<Override>& overrides,
+                          const std::string& gait) {
   std::error_code error;
   if (std::filesystem::is_directory(path, error)) throw InputError(path + ": is a directory, not a robot file");
   std::ifstream in(path, std::ios::binary);
@@ -397,7 +390,7 @@ RobotSpec load_robot_spec(const std::string& path, const std::vector<Override>& 
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw InputError(path + ": cannot read robot file");
-  return parse_robot_spec(text.str(), path, overrides, gait);
+  return parse_robot_spec(text.str(), path, kinds, overrides, gait);
 }
 
 }  // namespace hopsim

@@ -14,7 +14,7 @@
 #include "hopsim/io/number_format.hpp"
 #include "hopsim/core/errors.hpp"
 #include "hopsim/io/toml_schema.hpp"
-#include "hopsim/spec/gait.hpp"
+#include "hopsim/run/robot_registry.hpp"
 #include "hopsim/study/study_measures.hpp"
 
 namespace hopsim {
@@ -33,11 +33,11 @@ std::string join(const std::vector<std::string>& items, const char* separator = 
 
 using enum ValueType;
 
-// The programs a study can run: the robot kinds a robot file may name.
+// The programs a study can run: the registered robots.
 std::vector<std::string> program_names() {
-  for (const KeyRule& rule : robot_key_rules(RobotKind::Monopod))
-    if (rule.key == "robot.kind") return rule.choices;
-  return {};
+  std::vector<std::string> names;
+  for (const RobotKind& kind : robot_kinds()) names.push_back(kind.name);
+  return names;
 }
 
 const TomlSchema& study_schema() {
@@ -195,24 +195,27 @@ void read_settings(const toml::table& root, const std::string& base_directory, c
                 "missing section [study] (program, dim, gait, duration_s, robot, perturb, perturb_amplitude, title)");
   study.title = string_or(root, "study.title", errors);
   study.program = read_string(required(root, rule("study.program"), errors), rule("study.program"), errors);
+  const RobotEntry& robot_entry = registered_robot(study.program);  // one of study.program's choices
+  const RobotKind& kind = robot_entry.kind;
   study.dim = static_cast<int>(integer_or(root, "study.dim", 2, errors));
-  if (study.program == "biped" && study.dim != 2) errors.fail("study.dim", "the biped is planar: must be 2");
+  if (!runs_in(kind, study.dim)) errors.fail("study.dim", dim_rule(kind));
   study.gait = string_or(root, "study.gait", errors);
-  if (study.program == "quadruped") {
-    if (study.gait.empty()) study.gait = gait_names().front();
+  if (!kind.gaits.empty()) {
+    if (study.gait.empty()) study.gait = kind.gaits.front();
     try {
-      gait_named(study.gait);
+      check_gait(kind, study.gait);
     } catch (const InputError& e) {
       errors.fail("study.gait", e.what());
     }
   } else if (!study.gait.empty()) {
-    errors.fail("study.gait", "only the quadruped has gaits; remove it for the " + study.program);
+    errors.fail("study.gait", "only the " + kinds_with_gaits(robot_kinds()) + " has gaits; remove it for the " +
+                                  study.program);
   }
   study.duration_s = number_or(root, "study.duration_s", 10, errors);
   study.perturb_runs = static_cast<int>(integer_or(root, "study.perturb", 0, errors));
   study.perturb_amplitude = number_or(root, "study.perturb_amplitude", 0.01, errors);
   const std::string robot = string_or(root, "study.robot", errors);
-  study.robot_path = robot.empty() ? robot_file_path(default_robot_file(study.program, study.dim))
+  study.robot_path = robot.empty() ? robot_file_path(default_robot_file(robot_entry, study.dim))
                                    : (fs::path(base_directory) / robot).lexically_normal().string();
   try {
     study.robot_text = read_text(study.robot_path, "robot file");
@@ -303,15 +306,14 @@ void read_grid(const toml::node& grid_node, const ValueOrigin& errors, Study& st
 RobotSpec check_base_robot(const Study& study, const std::vector<Override>& base, const ValueOrigin& errors) {
   RobotSpec base_spec;
   try {
-    base_spec = parse_robot_spec(study.robot_text, study.robot_path, base, study.gait);
+    base_spec = parse_robot_spec(study.robot_text, study.robot_path, robot_kinds(), base, study.gait);
   } catch (const InputError& e) {
     std::string message = e.what();
     if (message.rfind("--set ", 0) == 0) message = message.substr(6);
     errors.fail("base", message);
   }
-  if (to_string(base_spec.kind) != study.program)
-    errors.fail("study.robot",
-                study.robot_path + " describes a " + to_string(base_spec.kind) + ", not a " + study.program);
+  if (base_spec.kind != study.program)
+    errors.fail("study.robot", study.robot_path + " describes a " + base_spec.kind + ", not a " + study.program);
   if (base_spec.dim != study.dim)
     errors.fail("study.dim", std::to_string(study.dim) + " but " + study.robot_path +
                                  " has robot.dim = " + std::to_string(base_spec.dim));
@@ -320,7 +322,7 @@ RobotSpec check_base_robot(const Study& study, const std::vector<Override>& base
 
 // Axes and parameter columns in schema order: the thesis's order (m_b, m_L, m_s, ks, k1..k5).
 // Unknown keys are left to parse_robot_spec: its message lists the section's keys.
-void order_parameters(RobotKind kind, std::vector<std::string> varied, Study& study) {
+void order_parameters(const RobotKind& kind, std::vector<std::string> varied, Study& study) {
   const std::vector<std::string> schema_keys = robot_keys(kind);
   std::sort(study.axes.begin(), study.axes.end(), [&](const GridAxis& a, const GridAxis& b) {
     return std::find(schema_keys.begin(), schema_keys.end(), a.key) <
@@ -360,7 +362,8 @@ void check_cases(const ValueOrigin& errors, Study& study) {
   const toml::table robot_table = toml::parse(study.robot_text, study.robot_path);
   for (auto& c : study.cases) {
     try {
-      study.specs.push_back(parse_robot_spec(study.robot_text, study.robot_path, c.overrides, study.gait));
+      study.specs.push_back(
+          parse_robot_spec(study.robot_text, study.robot_path, robot_kinds(), c.overrides, study.gait));
     } catch (const InputError& e) {
       std::string message = e.what();
       if (message.rfind("--set ", 0) == 0) message = message.substr(6);
@@ -374,11 +377,6 @@ void check_cases(const ValueOrigin& errors, Study& study) {
 }
 
 }  // namespace
-
-std::string default_robot_file(const std::string& program, int dim) {
-  if (program == "biped") return "biped.toml";
-  return program + std::to_string(dim) + "d.toml";
-}
 
 Study parse_study(const std::string& toml_text_in, const std::string& source_name, const std::string& base_directory) {
   const ValueOrigin errors(source_name, "study file");
@@ -404,7 +402,7 @@ Study parse_study(const std::string& toml_text_in, const std::string& source_nam
     read_grid(*grid_node, errors, study);
 
   const RobotSpec base_spec = check_base_robot(study, base, errors);
-  order_parameters(base_spec.kind, varied, study);
+  order_parameters(registered_robot(base_spec.kind).kind, varied, study);
   if (study.is_grid()) expand_grid(base, errors, study);
   check_cases(errors, study);
   return study;

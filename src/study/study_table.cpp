@@ -8,6 +8,7 @@
 
 #include "hopsim/control/controller.hpp"
 #include "hopsim/io/number_format.hpp"
+#include "hopsim/run/robot_registry.hpp"
 #include "hopsim/study/study_measures.hpp"
 
 namespace hopsim {

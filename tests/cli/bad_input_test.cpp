@@ -5,16 +5,16 @@
 #include <gtest/gtest.h>
 
 #include "cli_fixture.hpp"
+#include "hopsim/run/robot_registry.hpp"
 
 namespace hopsim {
 namespace {
 
 using BadInput = ProgramCli;
 
-const char* const kPrograms[] = {"monopod", "biped", "quadruped"};
-
 TEST_F(BadInput, EveryRobotProgramRejectsBadOptions) {
-  for (const std::string program : kPrograms) {
+  for (const RobotEntry& robot : robot_registry()) {
+    const std::string& program = robot.kind.name;
     expect_rejected("--nonsense", "--nonsense", program);
     expect_rejected("--duration 0", "--duration", program);
     expect_rejected("--duration inf", "--duration", program);

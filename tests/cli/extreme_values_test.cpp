@@ -12,6 +12,7 @@
 #include "cli_fixture.hpp"
 #include "hopsim/io/number_format.hpp"
 #include "hopsim/io/toml_schema.hpp"
+#include "hopsim/run/robot_registry.hpp"
 #include "json_reader.hpp"
 
 namespace hopsim {
@@ -40,12 +41,12 @@ bool is_numeric(const KeyRule& rule) {
 }
 
 std::vector<KeyCase> key_cases() {
-  const std::pair<const char*, const char*> programs[] = {
-      {"monopod", "monopod2d.toml"}, {"biped", "biped.toml"}, {"quadruped", "quadruped3d.toml"}};
   std::vector<KeyCase> cases;
-  for (const auto& [program, file] : programs) {
+  for (const RobotEntry& robot : robot_registry()) {  // every registered robot's program and default file
+    const std::string& program = robot.kind.name;
+    const std::string& file = robot.robot_files.front();
     const RobotSpec spec = test::shipped_robot(file);
-    for (const KeyRule& rule : robot_key_rules(spec.kind))
+    for (const KeyRule& rule : robot_key_rules(robot.kind, robot_kinds()))
       if (is_numeric(rule)) cases.push_back({program, file, spec.leg_count(), rule});
   }
   return cases;

@@ -5,6 +5,7 @@
 
 #include "cli_fixture.hpp"
 #include "hopsim/io/toml_schema.hpp"
+#include "hopsim/run/robot_registry.hpp"
 #include "hopsim/run/telemetry.hpp"
 #include "json_reader.hpp"
 
@@ -15,10 +16,15 @@ using Listings = ProgramCli;
 using test::JsonValue;
 
 struct Program {
-  const char* name;
-  const char* robot_file;  // its default
+  std::string name;
+  std::string robot_file;  // its default
 };
-const Program kPrograms[] = {{"monopod", "monopod2d.toml"}, {"biped", "biped.toml"}, {"quadruped", "quadruped3d.toml"}};
+// Every registered robot's program.
+std::vector<Program> programs() {
+  std::vector<Program> out;
+  for (const RobotEntry& robot : robot_registry()) out.push_back({robot.kind.name, robot.robot_files.front()});
+  return out;
+}
 
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> lines;
@@ -28,9 +34,9 @@ std::vector<std::string> lines_of(const std::string& text) {
 }
 
 TEST_F(Listings, EveryKeyWithItsUnitAllowedValuesAndMeaning) {
-  for (const Program& program : kPrograms) {
+  for (const Program& program : programs()) {
     const RobotSpec spec = test::shipped_robot(program.robot_file);
-    const std::vector<KeyRule> rules = robot_key_rules(spec.kind);
+    const std::vector<KeyRule> rules = robot_key_rules(registered_robot(spec.kind).kind, robot_kinds());
     const Result r = run("--list-keys", program.name);
     EXPECT_EQ(r.exit_code, 0) << r.err;
     EXPECT_TRUE(r.err.empty()) << r.err;
@@ -49,15 +55,15 @@ TEST_F(Listings, EveryKeyWithItsUnitAllowedValuesAndMeaning) {
 }
 
 TEST_F(Listings, KeysAsJsonParseAndMatchTheSchema) {
-  for (const Program& program : kPrograms) {
+  for (const Program& program : programs()) {
     const RobotSpec spec = test::shipped_robot(program.robot_file);
-    const std::vector<KeyRule> rules = robot_key_rules(spec.kind);
+    const std::vector<KeyRule> rules = robot_key_rules(registered_robot(spec.kind).kind, robot_kinds());
     const Result r = run("--list-keys --json", program.name);
     ASSERT_EQ(r.exit_code, 0) << r.err;
     JsonValue doc;
     ASSERT_NO_THROW(doc = test::parse_json(r.out)) << r.out;
     EXPECT_EQ(doc.at("robot").text, spec.name);
-    EXPECT_EQ(doc.at("kind").text, to_string(spec.kind));
+    EXPECT_EQ(doc.at("kind").text, spec.kind);
     const std::vector<JsonValue>& keys = doc.at("keys").items;
     ASSERT_EQ(keys.size(), rules.size()) << program.name;
     for (size_t i = 0; i < rules.size(); ++i) {
@@ -88,7 +94,7 @@ TEST_F(Listings, KeysAsJsonParseAndMatchTheSchema) {
 }
 
 TEST_F(Listings, ColumnsAsTextAndJson) {
-  for (const Program& program : kPrograms) {
+  for (const Program& program : programs()) {
     const RobotSpec spec = test::shipped_robot(program.robot_file);
     const std::vector<TelemetryColumn> columns = telemetry_columns(spec.leg_count());
     const Result text = run("--list-columns", program.name);

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "hopsim/run/robot_registry.hpp"
 #include "hopsim/spec/robot_spec.hpp"
 
 namespace hopsim::test {
@@ -13,7 +14,7 @@ inline std::string robot_path(const std::string& file) { return std::string(HOPS
 // A quadruped's file loads for one gait (default trot): its [gait.*] values.
 inline RobotSpec shipped_robot(const std::string& file, const std::vector<Override>& overrides = {},
                                const std::string& gait = {}) {
-  return load_robot_spec(robot_path(file), overrides, gait);
+  return load_robot(robot_path(file), overrides, gait);
 }
 
 inline std::string program(const std::string& name) { return std::string(HOPSIM_BINARY_DIR) + "/" + name; }

@@ -2,14 +2,17 @@
 # One executable per layer.
 hopsim_add_test(unit_core LABELS unit core SOURCES
   core/filters_test.cpp core/euler_angles_test.cpp core/contact_phase_test.cpp core/geometry_test.cpp)
-hopsim_add_test(unit_spec LABELS unit spec SOURCES spec/robot_spec_test.cpp spec/gait_test.cpp)
+hopsim_add_test(unit_spec LABELS unit spec SOURCES spec/robot_spec_test.cpp spec/robot_kind_test.cpp spec/gait_test.cpp)
 hopsim_add_test(unit_estimate LABELS unit estimate SOURCES estimate/estimator_test.cpp)
 hopsim_add_test(unit_control LABELS unit control SOURCES
   control/raibert_laws_test.cpp control/leg_state_machine_test.cpp control/virtual_leg_test.cpp
   control/monopod_controller_test.cpp control/biped_controller_test.cpp control/quadruped_controller_test.cpp)
 hopsim_add_test(unit_model LABELS unit model SOURCES model/ode_runtime_test.cpp model/model_bodies_test.cpp
   model/model_test.cpp)
-hopsim_add_test(unit_run LABELS unit run SOURCES run/simulation_test.cpp run/summary_test.cpp run/robot_scene_test.cpp)
+hopsim_add_test(unit_run LABELS unit run SOURCES run/simulation_test.cpp run/summary_test.cpp run/robot_scene_test.cpp
+  run/robot_registry_test.cpp)
+get_property(robot_programs GLOBAL PROPERTY HOPSIM_ROBOT_PROGRAMS)
+add_dependencies(unit_run ${robot_programs})  # the registry test finds each row's program
 hopsim_add_test(unit_io LABELS unit io SOURCES io/atomic_file_test.cpp io/data_paths_test.cpp io/number_format_test.cpp
   io/toml_schema_test.cpp)
 hopsim_add_test(unit_render LABELS unit render SOURCES

@@ -42,8 +42,6 @@ class Controller {
   virtual SummaryCounts summary_counts() const { return {}; }
 };
 
-// The controller for the spec's robot kind (and, for the quadruped, gait).
-std::unique_ptr<Controller> make_controller(const RobotSpec& spec, const MotionCommand& command,
-                                            const std::string& gait = "");
+// Each kind's controller comes from its robot registry row (run/robot_registry.hpp: make_controller).
 
 }  // namespace hopsim

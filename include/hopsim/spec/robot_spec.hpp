@@ -7,12 +7,11 @@
 #include <vector>
 
 #include "hopsim/core/geometry.hpp"
+#include "hopsim/spec/robot_kind.hpp"
 
 namespace hopsim {
 
 struct KeyRule;  // hopsim/io/toml_schema.hpp
-
-enum class RobotKind { Monopod, Biped, Quadruped };
 
 struct BodySpec {
   Vec3 size = Vec3::Zero();      // m, box side lengths
@@ -90,7 +89,7 @@ struct RenderSpec {
 struct RobotSpec {
   std::string source;  // file it came from (for messages)
   std::string name;    // robot.name
-  RobotKind kind = RobotKind::Monopod;
+  std::string kind;    // robot.kind: the name of one of the loader's RobotKinds (a registry row)
   int dim = 2;                   // 2: hinge hips about y; 3: universal hips
   std::string gait;              // quadruped: the gait whose [gait.<name>.*] values apply; else empty
   std::vector<Vec2> hips;        // m, (x, y) of each hip relative to the body centre
@@ -117,18 +116,18 @@ struct Override {
 Override parse_override(const std::string& key_equals_value);  // throws InputError
 
 // Loads, applies the gait's [gait.<name>.*] values and the overrides,
-// validates. A quadruped's gait defaults to the first of gait_names() (trot);
-// other kinds take none. Throws InputError with one line naming the file (or the --set),
-// the key and what is allowed.
-RobotSpec load_robot_spec(const std::string& path, const std::vector<Override>& overrides = {},
+// validates against the schema and the file's kind, one of kinds (the robot
+// registry's: robot_kinds()). A kind with gaits defaults to its first (the
+// quadruped's trot); other kinds take none. Throws InputError with one line
+// naming the file (or the --set), the key and what is allowed.
+RobotSpec load_robot_spec(const std::string& path, RobotKinds kinds, const std::vector<Override>& overrides = {},
                           const std::string& gait = {});
-RobotSpec parse_robot_spec(const std::string& toml_text, const std::string& source_name,
+RobotSpec parse_robot_spec(const std::string& toml_text, const std::string& source_name, RobotKinds kinds,
                            const std::vector<Override>& overrides = {}, const std::string& gait = {});
 
 // Every dotted key a robot file of this kind holds, in schema order, and its
-// rule: type, unit, allowed values, meaning.
-std::vector<std::string> robot_keys(RobotKind kind);
-std::vector<KeyRule> robot_key_rules(RobotKind kind);
-const char* to_string(RobotKind kind);
+// rule: type, unit, allowed values (robot.kind's: the names of kinds), meaning.
+std::vector<std::string> robot_keys(const RobotKind& kind);
+std::vector<KeyRule> robot_key_rules(const RobotKind& kind, RobotKinds kinds);
 
 }  // namespace hopsim

@@ -37,7 +37,7 @@ struct Study {
   std::string source;   // the study file (for messages)
   std::string name;     // file stem, e.g. thesis_table_3_1
   std::string title;    // [study] title, may be empty
-  std::string program;  // monopod | biped | quadruped
+  std::string program;  // a registered robot (run/robot_registry.hpp): monopod | biped | quadruped
   int dim = 2;
   std::string gait;                         // quadruped only
   double duration_s = 10;                   // s, each run
@@ -53,9 +53,6 @@ struct Study {
 
   bool is_grid() const { return !axes.empty(); }
 };
-
-// Program, dim and gait -> the shipped robot file name (e.g. "monopod2d.toml").
-std::string default_robot_file(const std::string& program, int dim);
 
 // Loads and validates; throws InputError with one line naming the file, the
 // key (or case) and what is allowed. A bare file name that does not exist

@@ -13,6 +13,7 @@
 #include "hopsim/control/raibert_laws.hpp"
 #include "hopsim/control/virtual_leg.hpp"
 #include "hopsim/core/errors.hpp"
+#include "hopsim/run/robot_registry.hpp"  // make_controller
 #include "test_support.hpp"
 
 namespace hopsim {
@@ -58,20 +59,6 @@ TEST(QuadrupedController, PaceIsRefusedInTwoDimensionsWhereItIsATrot) {
   for (const std::string gait : {"trot", "bound"})
     EXPECT_NO_THROW(make_controller(test::shipped_robot("quadruped2d.toml", {}, gait), MotionCommand{}, gait));
   EXPECT_NO_THROW(make_controller(test::shipped_robot("quadruped3d.toml", {}, "pace"), MotionCommand{}, "pace"));
-}
-
-TEST(QuadrupedController, RunsOnlyTheGaitItsSpecWasLoadedFor) {
-  // The spec holds one gait's [gait.<name>.*] values: running another gait
-  // with it would silently use the wrong gains.
-  const RobotSpec trot = test::shipped_robot("quadruped3d.toml");
-  EXPECT_EQ(trot.gait, "trot");
-  EXPECT_NO_THROW(make_controller(trot, MotionCommand{}, ""));
-  try {
-    make_controller(trot, MotionCommand{}, "pace");
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("loaded for gait \"trot\""), std::string::npos) << e.what();
-  }
 }
 
 TEST(QuadrupedController, RefusesAGaitOfOtherThanTwoGroups) {

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "hopsim/core/errors.hpp"
+#include "hopsim/run/robot_registry.hpp"  // robot_kinds(): the kinds the programs load
 #include "test_support.hpp"
 
 namespace hopsim {
@@ -38,7 +39,7 @@ std::string replace_line(std::string text, const std::string& starts_with, const
 std::string error_of(const std::string& text, const std::vector<Override>& overrides = {},
                      const std::string& gait = {}) {
   try {
-    parse_robot_spec(text, "robot.toml", overrides, gait);
+    parse_robot_spec(text, "robot.toml", robot_kinds(), overrides, gait);
   } catch (const InputError& e) {
     std::string message = e.what();
     EXPECT_EQ(message.find('\n'), std::string::npos) << "one line: " << message;
@@ -62,12 +63,12 @@ TEST(RobotSpec, ShippedMonopodsLoadWithTheSpecNumbers) {
 }
 
 TEST(RobotSpec, EveryRobotHasTheCanonicalKeys) {
-  for (RobotKind kind : {RobotKind::Monopod, RobotKind::Biped, RobotKind::Quadruped}) {
+  for (const RobotKind& kind : robot_kinds()) {
     auto keys = robot_keys(kind);
     for (const char* key : {"body.mass", "leg.mass", "slider.mass", "controller.ks", "controller.k1", "controller.k2",
                             "controller.k3", "controller.k4", "controller.k5", "controller.k6",
                             "controller.max_speed", "sim.step"})
-      EXPECT_NE(std::find(keys.begin(), keys.end(), key), keys.end()) << to_string(kind) << " " << key;
+      EXPECT_NE(std::find(keys.begin(), keys.end(), key), keys.end()) << kind.name << " " << key;
   }
 }
 
@@ -125,7 +126,8 @@ TEST(RobotSpec, OutOfRangeRelationsAreRejected) {
 }
 
 TEST(RobotSpec, OverridesAreValidatedLikeTheFile) {
-  RobotSpec spec = parse_robot_spec(shipped_text(), "robot.toml", {{"controller.ks", "2600"}, {"body.mass", "20"}});
+  RobotSpec spec =
+      parse_robot_spec(shipped_text(), "robot.toml", robot_kinds(), {{"controller.ks", "2600"}, {"body.mass", "20"}});
   EXPECT_EQ(spec.controller.ks, 2600);
   EXPECT_EQ(spec.body.mass, 20);
   std::string e = error_of(shipped_text(), {{"body.mass", "-1"}});
@@ -159,8 +161,8 @@ TEST(GaitSections, TheChosenGaitsValuesReplaceTheFilesAndSetStillWins) {
   EXPECT_EQ(set.controller.pitch_torque_limit, 200);
   // Any section but robot can vary by gait.
   const std::string text = shipped_text("quadruped3d.toml") + "\n[gait.bound.slider]\nmiddle_stop = 0.16\n";
-  EXPECT_EQ(parse_robot_spec(text, "robot.toml", {}, "bound").slider.middle_stop, 0.16);
-  EXPECT_EQ(parse_robot_spec(text, "robot.toml", {}, "trot").slider.middle_stop, 0.15);
+  EXPECT_EQ(parse_robot_spec(text, "robot.toml", robot_kinds(), {}, "bound").slider.middle_stop, 0.16);
+  EXPECT_EQ(parse_robot_spec(text, "robot.toml", robot_kinds(), {}, "trot").slider.middle_stop, 0.15);
   // Robots without gaits take none.
   EXPECT_EQ(test::shipped_robot("monopod3d.toml").gait, "");
 }
@@ -184,7 +186,7 @@ TEST(GaitSections, BadSectionsAreNamedWithTheirGait) {
 
 TEST(RobotSpec, MissingFileIsNamed) {
   try {
-    load_robot_spec("/nonexistent/robot.toml");
+    load_robot_spec("/nonexistent/robot.toml", robot_kinds());
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/robot.toml: cannot open"), std::string::npos) << e.what();
