@@ -9,6 +9,13 @@ target_compile_definitions(hopsim_test_support INTERFACE
   HOPSIM_BINARY_DIR="${CMAKE_BINARY_DIR}")
 target_link_libraries(hopsim_test_support INTERFACE hopsim_run GTest::gtest_main)
 
+# In the sanitizer build every test reads the leak suppressions (see the file for why).
+set(HOPSIM_TEST_PROPERTIES "")
+if(HOPSIM_SANITIZE)
+  set(HOPSIM_TEST_PROPERTIES ENVIRONMENT
+      "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/support/lsan_suppressions.txt:print_suppressions=0")
+endif()
+
 # hopsim_add_test(NAME LABELS <labels...> SOURCES <files...> [TIMEOUT s])
 function(hopsim_add_test name)
   cmake_parse_arguments(T "" "TIMEOUT" "LABELS;SOURCES;LIBRARIES" ${ARGN})
@@ -17,7 +24,7 @@ function(hopsim_add_test name)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 120)
   endif()
-  gtest_discover_tests(${name} PROPERTIES TIMEOUT ${T_TIMEOUT} DISCOVERY_TIMEOUT 30)
+  gtest_discover_tests(${name} PROPERTIES TIMEOUT ${T_TIMEOUT} ${HOPSIM_TEST_PROPERTIES} DISCOVERY_TIMEOUT 30)
   # gtest_discover_tests keeps only the first of several LABELS, so a script
   # ctest includes after discovery labels every test the target holds.
   set(label_script ${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake)

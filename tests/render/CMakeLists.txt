@@ -9,7 +9,7 @@ target_link_libraries(render_test PRIVATE hopsim_render GTest::gtest_main)
 # The software rasterizer needs a few seconds for the first frames of each
 # test under the sanitizers; the default discovery timeout is too short.
 gtest_discover_tests(render_test
-  PROPERTIES LABELS render
+  PROPERTIES LABELS render ${HOPSIM_TEST_PROPERTIES}
   DISCOVERY_TIMEOUT 60)
 
 if(HOPSIM_BENCHMARKS)
