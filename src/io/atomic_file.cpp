@@ -81,8 +81,12 @@ void AtomicOutputFile::commit_partial() noexcept {
 }
 
 void write_file_atomically(const std::string& path, const std::string& text) {
+  write_file_atomically(path, std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()));
+}
+
+void write_file_atomically(const std::string& path, std::span<const std::uint8_t> bytes) {
   AtomicOutputFile file(path);
-  std::fwrite(text.data(), 1, text.size(), file.stream());
+  std::fwrite(bytes.data(), 1, bytes.size(), file.stream());  // a failure shows in commit()
   file.commit();
 }
 

@@ -1,10 +1,14 @@
-// Frames per second at 640x480: rendering alone, PNG encoding alone, and
+// Frames per second at 640x480: rendering alone, PNG encoding alone (each
+// deflate stage inside the same encoder: SUB filter, PNG framing), and
 // rendering with PNG writing through FrameWriter; the last lines printed
-// compare writing with rendering alone. Counters: fps (wall clock), cpu_ms
-// (CPU time of all threads per frame; less sensitive to other load on the
-// machine), encode_ms (writer-thread CPU per frame), png_kB (file size).
+// compare the deflate stages' file sizes with zlib level 6 and writing with
+// rendering alone. Counters: fps (wall clock), cpu_ms (CPU time per frame:
+// of all threads for rendering, of the encoding thread for encoding; less
+// sensitive to other load on the machine), encode_ms (writer-thread CPU per
+// frame), png_kB (file size, mean over the frames).
 //
 //   ./render_bench [--benchmark_min_time=2] [--benchmark_repetitions=5]
+//   taskset -c 0 ./render_bench     # on one core
 
 #include <benchmark/benchmark.h>
 
@@ -16,8 +20,11 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <zlib.h>
+
+#include "hopsim/io/thread_clock.hpp"
 #include "hopsim/render/frame_writer.hpp"
-#include "hopsim/render/png_image.hpp"
+#include "hopsim/render/png_encoder.hpp"
 #include "hopsim/render/renderer.hpp"
 
 namespace {
@@ -90,18 +97,65 @@ void BM_Render(benchmark::State& state) {
 }
 BENCHMARK(BM_Render)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-void BM_EncodePng(benchmark::State& state) {
+// Frames of the hopping sequence, as the writers get them.
+std::vector<std::vector<std::uint8_t>> bench_frames() {
   hopsim::Renderer renderer(bench_render_options());
-  const hopsim::Scene scene = hopping_scene(0);
-  const std::vector<std::uint8_t> rgb = renderer.render(scene, hopsim::camera_for({}, scene));
-  const std::string directory = fresh_directory("encode");
-  const std::string path = directory + "/frame.png";
-  hopsim::PngEncoder encoder;  // as each FrameWriter thread holds one
-  for (auto _ : state) encoder.write(path, kWidth, kHeight, rgb);
-  state.counters["png_kB"] = static_cast<double>(std::filesystem::file_size(path)) / 1000.0;
-  std::filesystem::remove_all(directory);
+  std::vector<std::vector<std::uint8_t>> frames;
+  for (int frame = 0; frame < 60; frame += 6) {
+    const hopsim::Scene scene = hopping_scene(frame);
+    frames.push_back(renderer.render(scene, hopsim::camera_for(test_rig(), scene)));
+  }
+  return frames;
 }
-BENCHMARK(BM_EncodePng)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+enum class Deflate { RunLength, Libdeflate, Zlib1, Zlib6 };
+
+// zlib on the same SUB-filtered scanlines the encoder deflates: the size
+// reference. The stream alone (PNG framing adds 57 bytes).
+std::size_t zlib_stream_size(const std::vector<std::uint8_t>& rgb, int level,
+                             std::vector<std::uint8_t>& filtered, std::vector<std::uint8_t>& out) {
+  const std::size_t row_bytes = kWidth * 3;
+  filtered.resize(kHeight * (row_bytes + 1));
+  for (int row = 0; row < kHeight; ++row) {
+    const std::uint8_t* in = rgb.data() + row * row_bytes;
+    std::uint8_t* line = filtered.data() + row * (row_bytes + 1);
+    line[0] = 1;
+    for (std::size_t i = 0; i < row_bytes; ++i) line[i + 1] = i < 3 ? in[i] : in[i] - in[i - 3];
+  }
+  out.resize(compressBound(filtered.size()));
+  uLongf size = out.size();
+  compress2(out.data(), &size, filtered.data(), filtered.size(), level);
+  return size;
+}
+
+void BM_EncodePng(benchmark::State& state) {
+  const auto deflate = static_cast<Deflate>(state.range(0));
+  const auto frames = bench_frames();
+  hopsim::PngEncoder encoder(deflate == Deflate::Libdeflate ? hopsim::FrameDeflate::Libdeflate
+                                                            : hopsim::FrameDeflate::RunLength);
+  std::vector<std::uint8_t> filtered, out;
+  std::size_t bytes = 0;
+  std::size_t index = 0;
+  const double cpu_started = hopsim::thread_cpu_seconds();
+  for (auto _ : state) {
+    const std::vector<std::uint8_t>& rgb = frames[index++ % frames.size()];
+    if (deflate == Deflate::Zlib1 || deflate == Deflate::Zlib6) {
+      bytes += zlib_stream_size(rgb, deflate == Deflate::Zlib1 ? 1 : 6, filtered, out) + 57;
+    } else {
+      bytes += encoder.encode(kWidth, kHeight, rgb).size();
+    }
+  }
+  state.counters["cpu_ms"] = 1000.0 * (hopsim::thread_cpu_seconds() - cpu_started) / state.iterations();
+  state.counters["png_kB"] = static_cast<double>(bytes) / 1000.0 / state.iterations();
+}
+BENCHMARK(BM_EncodePng)
+    ->ArgName("deflate")
+    ->Arg(static_cast<int>(Deflate::RunLength))
+    ->Arg(static_cast<int>(Deflate::Libdeflate))
+    ->Arg(static_cast<int>(Deflate::Zlib1))
+    ->Arg(static_cast<int>(Deflate::Zlib6))
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 void BM_RenderAndWritePng(benchmark::State& state) {
   hopsim::Renderer renderer(bench_render_options());
@@ -113,6 +167,9 @@ void BM_RenderAndWritePng(benchmark::State& state) {
   writer_options.width = kWidth;
   writer_options.height = kHeight;
   writer_options.png_threads = static_cast<int>(state.range(0));
+  writer_options.deflate = state.range(1) == static_cast<int>(Deflate::Libdeflate)
+                               ? hopsim::FrameDeflate::Libdeflate
+                               : hopsim::FrameDeflate::RunLength;
   hopsim::FrameWriter writer(writer_options);
   int frame = 0;
   const double cpu_started = process_cpu_seconds();
@@ -130,30 +187,37 @@ void BM_RenderAndWritePng(benchmark::State& state) {
   std::filesystem::remove_all(directory);
 }
 BENCHMARK(BM_RenderAndWritePng)
-    ->ArgName("png_threads")
-    ->Arg(1)
-    ->Arg(2)
+    ->ArgNames({"png_threads", "deflate"})
+    ->Args({1, static_cast<int>(Deflate::RunLength)})
+    ->Args({2, static_cast<int>(Deflate::RunLength)})
+    ->Args({1, static_cast<int>(Deflate::Libdeflate)})
+    ->Args({2, static_cast<int>(Deflate::Libdeflate)})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
-// Keeps each benchmark's frames per second to compare them at the end: the
-// median when run with --benchmark_repetitions, else the single run.
-class RateKeepingReporter : public benchmark::ConsoleReporter {
+// Keeps each benchmark's counters to compare them at the end: the median
+// when run with --benchmark_repetitions, else the single run.
+class CounterKeepingReporter : public benchmark::ConsoleReporter {
  public:
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const Run& run : runs) {
-      const auto fps = run.counters.find("fps");
-      if (fps == run.counters.end()) continue;
       if (run.aggregate_name == "median" || (run.aggregate_name.empty() && run.repetitions <= 1)) {
-        fps_[run.run_name.str()] = fps->second.value;
+        for (const auto& [name, counter] : run.counters) counters_[run.run_name.str()][name] = counter.value;
       }
     }
     ConsoleReporter::ReportRuns(runs);
   }
-  const std::map<std::string, double>& fps() const { return fps_; }
+  // Counter `counter` of benchmark `name`, 0 if it did not run.
+  double get(const std::string& name, const std::string& counter) const {
+    const auto run = counters_.find(name);
+    if (run == counters_.end()) return 0;
+    const auto value = run->second.find(counter);
+    return value == run->second.end() ? 0 : value->second;
+  }
+  const std::map<std::string, std::map<std::string, double>>& counters() const { return counters_; }
 
  private:
-  std::map<std::string, double> fps_;  // frames per second by benchmark name
+  std::map<std::string, std::map<std::string, double>> counters_;  // by benchmark, then counter
 };
 
 }  // namespace
@@ -161,16 +225,28 @@ class RateKeepingReporter : public benchmark::ConsoleReporter {
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  RateKeepingReporter reporter;
+  CounterKeepingReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();
-  const auto& fps = reporter.fps();
-  const auto render_only = fps.find("BM_Render/real_time");
-  if (render_only == fps.end()) return 0;
-  for (const auto& [name, rate] : fps) {
-    if (name == render_only->first) continue;
+  const char* deflate_names[] = {"run-length (ours)", "libdeflate level 1", "zlib level 1",
+                                 "zlib level 6"};
+  const double zlib6_kB = reporter.get("BM_EncodePng/deflate:3/real_time", "png_kB");
+  for (int deflate = 0; deflate < 4; ++deflate) {
+    const std::string name = "BM_EncodePng/deflate:" + std::to_string(deflate) + "/real_time";
+    const double kB = reporter.get(name, "png_kB");
+    if (kB == 0) continue;
+    std::printf("%-20s %6.2f ms CPU per frame, %6.1f kB", deflate_names[deflate],
+                reporter.get(name, "cpu_ms"), kB);
+    if (zlib6_kB > 0) std::printf(", %+5.1f%% size vs zlib level 6", 100.0 * (kB / zlib6_kB - 1));
+    std::printf("\n");
+  }
+  const double render_fps = reporter.get("BM_Render/real_time", "fps");
+  if (render_fps == 0) return 0;
+  for (const auto& [name, counters] : reporter.counters()) {
+    if (name.rfind("BM_RenderAndWritePng", 0) != 0) continue;
+    const double rate = counters.at("fps");
     std::printf("%s: %.1f frames/s, %.2fx the time of rendering alone (%+.0f%%)\n", name.c_str(),
-                rate, render_only->second / rate, 100.0 * (render_only->second / rate - 1));
+                rate, render_fps / rate, 100.0 * (render_fps / rate - 1));
   }
   return 0;
 }

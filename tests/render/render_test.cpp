@@ -4,17 +4,14 @@
 // between renders use the pixels directly.
 
 #include <gtest/gtest.h>
-#include <sys/resource.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
-#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
-#include <random>
 #include <set>
 #include <string>
 #include <vector>
@@ -498,105 +495,6 @@ TEST(FrameWriter, WriterErrorsSurfaceAsEnvironmentErrors) {
   }
   if (!thrown) {
     EXPECT_THROW(writer.finish(), EnvironmentError);
-  }
-}
-
-TEST(PngImage, RoundTripsExactly) {
-  TemporaryDirectory directory;
-  std::mt19937 random(7);
-  auto check = [&](RgbImage image, const char* what) {
-    const std::string path = directory / "image.png";
-    write_png(path, image);
-    const RgbImage back = read_png(path);
-    EXPECT_EQ(back.width, image.width) << what;
-    EXPECT_EQ(back.height, image.height) << what;
-    EXPECT_EQ(back.pixels, image.pixels) << what;
-  };
-  for (auto [width, height] : {std::pair{1, 1}, {3, 7}, {640, 480}, {999, 2}}) {
-    RgbImage noise{width, height, std::vector<std::uint8_t>(width * height * 3)};
-    for (auto& byte : noise.pixels) byte = static_cast<std::uint8_t>(random());
-    check(noise, "noise");
-    RgbImage runs = noise;  // long runs, short runs, runs across rows
-    for (std::size_t i = 0; i < runs.pixels.size(); ++i) {
-      if ((i / 700) % 3 != 0 || i % 5 == 0) runs.pixels[i] = 7;
-    }
-    check(runs, "runs");
-  }
-  // Bytes with Fibonacci-like frequencies make Huffman codes deeper than
-  // deflate's 15-bit limit, exercising the length limiting.
-  RgbImage skewed{512, 512, {}};
-  std::vector<std::uint8_t> values;
-  long a = 1, b = 1;
-  for (int symbol = 0; symbol < 24 && values.size() < 512 * 512 * 3; ++symbol) {
-    for (long n = 0; n < a && values.size() < 512 * 512 * 3; ++n) values.push_back(symbol * 10);
-    std::tie(a, b) = std::pair{b, a + b};
-  }
-  values.resize(512 * 512 * 3, 250);
-  std::shuffle(values.begin(), values.end(), random);
-  // Undo the SUB filter the encoder applies, so these are the filtered bytes.
-  for (std::size_t row = 0; row < 512; ++row) {
-    for (std::size_t i = 3; i < 512 * 3; ++i) {
-      values[row * 512 * 3 + i] = static_cast<std::uint8_t>(values[row * 512 * 3 + i] +
-                                                            values[row * 512 * 3 + i - 3]);
-    }
-  }
-  skewed.pixels = values;
-  check(skewed, "skewed");
-  check(RgbImage{64, 64, std::vector<std::uint8_t>(64 * 64 * 3, 0)}, "zeros");
-}
-
-TEST(PngImage, UnwritableDirectoryIsAnEnvironmentErrorNamingThePath) {
-  TemporaryDirectory directory;
-  const std::string path = directory / "missing/frame.png";
-  const std::vector<std::uint8_t> pixels(16 * 16 * 3, 0);
-  try {
-    write_png(path, 16, 16, pixels);
-    FAIL() << "expected EnvironmentError";
-  } catch (const EnvironmentError& error) {
-    EXPECT_NE(std::string(error.what()).find(path), std::string::npos) << error.what();
-  }
-  // Never replace a device node such as /dev/full.
-  EXPECT_THROW(write_png("/dev/null", 16, 16, pixels), EnvironmentError);
-  EXPECT_TRUE(fs::is_character_file("/dev/null"));
-}
-
-// Runs in a child process: returns its exit code, 0 when the failure was clean.
-int write_png_into_a_full_disk(const std::string& path) {
-  std::signal(SIGXFSZ, SIG_IGN);  // a failing write() instead of a killed process
-  const rlimit limit{16 * 1024, 16 * 1024};
-  setrlimit(RLIMIT_FSIZE, &limit);
-  std::vector<std::uint8_t> noise(640 * 480 * 3);
-  std::mt19937 random(3);
-  for (auto& byte : noise) byte = static_cast<std::uint8_t>(random());
-  try {
-    write_png(path, 640, 480, noise);
-    return 3;  // wrote 900 kB under a 16 KiB limit?
-  } catch (const EnvironmentError& error) {
-    if (std::string(error.what()).find(path) == std::string::npos) return 4;
-  }
-  if (fs::exists(path) || fs::exists(path + ".tmp")) return 5;
-  return 0;
-}
-
-TEST(PngImage, FullDiskLeavesNoPartialFile) {
-  // A child process with a 16 KiB file size limit stands in for a full
-  // disk: writes fail with EFBIG partway through, as with /dev/full.
-  GTEST_FLAG_SET(death_test_style, "threadsafe");
-  TemporaryDirectory directory;
-  const std::string path = directory / "frame.png";
-  EXPECT_EXIT(std::_Exit(write_png_into_a_full_disk(path)), ::testing::ExitedWithCode(0), "");
-  EXPECT_FALSE(fs::exists(path));
-}
-
-TEST(PngImage, ReadingAMissingOrBrokenFileNamesIt) {
-  TemporaryDirectory directory;
-  EXPECT_THROW(read_png(directory / "none.png"), EnvironmentError);
-  std::ofstream(directory / "broken.png") << "not a png";
-  try {
-    read_png(directory / "broken.png");
-    FAIL() << "expected EnvironmentError";
-  } catch (const EnvironmentError& error) {
-    EXPECT_NE(std::string(error.what()).find("broken.png"), std::string::npos);
   }
 }
 

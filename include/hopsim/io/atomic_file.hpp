@@ -3,7 +3,9 @@
 // pipes (/dev/stdout, /dev/full, /proc/self/fd/N, a FIFO) are written directly.
 #pragma once
 
+#include <cstdint>
 #include <cstdio>
+#include <span>
 #include <string>
 
 namespace hopsim {
@@ -31,5 +33,7 @@ class AtomicOutputFile {
 
 // Writes text to path atomically (JSON summaries, tables).
 void write_file_atomically(const std::string& path, const std::string& text);
+// Writes bytes to path atomically (PNG files).
+void write_file_atomically(const std::string& path, std::span<const std::uint8_t> bytes);
 
 }  // namespace hopsim

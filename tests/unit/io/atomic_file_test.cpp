@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "hopsim/core/errors.hpp"
 
@@ -46,6 +47,17 @@ TEST_F(AtomicFile, CommittedFileAppearsWhole) {
   }
   EXPECT_EQ(read(path), "first line\n");
   EXPECT_EQ(entries(), 1u) << "no temporary left beside it";
+}
+
+TEST_F(AtomicFile, BytesAreWrittenWholeAndExactly) {
+  const fs::path path = dir_ / "out.bin";
+  std::vector<std::uint8_t> bytes(300000);  // more than the stream's buffer, every byte value
+  for (std::size_t i = 0; i < bytes.size(); ++i) bytes[i] = static_cast<std::uint8_t>(i * 7 + i / 256);
+  write_file_atomically(path.string(), bytes);
+  const std::string back = read(path);
+  ASSERT_EQ(back.size(), bytes.size());
+  EXPECT_TRUE(std::equal(bytes.begin(), bytes.end(), reinterpret_cast<const std::uint8_t*>(back.data())));
+  EXPECT_EQ(entries(), 1u);
 }
 
 TEST_F(AtomicFile, UncommittedFileLeavesNothingAndKeepsTheOldOne) {
