@@ -210,7 +210,7 @@ void FrameWriter::rethrow_failure() {
 }
 
 void FrameWriter::run_png_writer(int thread_slot) {
-  PngEncoder encoder(options_.deflate);  // keeps its scratch memory from frame to frame
+  PngEncoder encoder;  // keeps its scratch memory from frame to frame
   Job job;
   while (pop(png_queue_, job)) {
     const double started = thread_cpu_seconds();

@@ -1,7 +1,6 @@
 #include "hopsim/render/png_encoder.hpp"
 
 #include <libdeflate.h>
-#include <zlib.h>
 
 #include <algorithm>
 #include <cstring>
@@ -9,13 +8,15 @@
 
 #include "hopsim/io/atomic_file.hpp"
 #include "hopsim/render/png_image.hpp"
-#include "hopsim/render/run_length_deflate.hpp"
 
 namespace hopsim {
 
 namespace {
 
-constexpr int kLibdeflateLevel = 1;  // its fastest: see the Performance section of the README
+// libdeflate's fastest level. Measured in render_bench against HopSim's own
+// run-length deflate (dropped: 40 % larger files than zlib level 6, where
+// this level is 13 % larger) and zlib (level 1: twice the time, larger files).
+constexpr int kLibdeflateLevel = 1;
 
 void put_big_endian(std::uint8_t* out, std::uint32_t value) {
   for (int i = 0; i < 4; ++i) out[i] = static_cast<std::uint8_t>(value >> (24 - 8 * i));
@@ -25,8 +26,7 @@ void put_big_endian(std::uint8_t* out, std::uint32_t value) {
 std::uint8_t* finish_chunk(std::uint8_t* out, const char (&type)[5], std::size_t size) {
   put_big_endian(out, static_cast<std::uint32_t>(size));
   std::memcpy(out + 4, type, 4);
-  const uLong crc = crc32(crc32(0L, Z_NULL, 0), out + 4, static_cast<uInt>(size + 4));
-  put_big_endian(out + 8 + size, static_cast<std::uint32_t>(crc));
+  put_big_endian(out + 8 + size, libdeflate_crc32(0, out + 4, size + 4));
   return out + 12 + size;
 }
 
@@ -36,11 +36,8 @@ void PngEncoder::CompressorDeleter::operator()(libdeflate_compressor* compressor
   libdeflate_free_compressor(compressor);
 }
 
-PngEncoder::PngEncoder(FrameDeflate deflate) : deflate_(deflate) {
-  if (deflate_ == FrameDeflate::Libdeflate) {
-    compressor_.reset(libdeflate_alloc_compressor(kLibdeflateLevel));
-    if (compressor_ == nullptr) throw std::bad_alloc();
-  }
+PngEncoder::PngEncoder() : compressor_(libdeflate_alloc_compressor(kLibdeflateLevel)) {
+  if (compressor_ == nullptr) throw std::bad_alloc();
 }
 
 PngEncoder::~PngEncoder() = default;
@@ -66,10 +63,7 @@ std::span<const std::uint8_t> PngEncoder::encode(int width, int height,
     }
   }
 
-  const std::size_t stream_bound =
-      deflate_ == FrameDeflate::Libdeflate
-          ? libdeflate_zlib_compress_bound(compressor_.get(), filtered_.size())
-          : run_length_deflate_bound(filtered_.size());
+  const std::size_t stream_bound = libdeflate_zlib_compress_bound(compressor_.get(), filtered_.size());
   constexpr std::size_t kHeadBytes = 8 + 25 + 8;  // signature, IHDR chunk, IDAT length and type
   constexpr std::size_t kTailBytes = 4 + 12;      // IDAT CRC, IEND chunk
   file_.resize(kHeadBytes + stream_bound + kTailBytes);
@@ -85,11 +79,9 @@ std::span<const std::uint8_t> PngEncoder::encode(int width, int height,
   std::uint8_t* const idat = finish_chunk(header, "IHDR", 13);
 
   std::uint8_t* const stream = idat + 8;
-  const std::size_t stream_size =
-      deflate_ == FrameDeflate::Libdeflate
-          ? libdeflate_zlib_compress(compressor_.get(), filtered_.data(), filtered_.size(), stream,
-                                     stream_bound)
-          : run_length_deflate(filtered_, stream);
+  // A zlib stream (header, deflate, Adler-32), as PNG's IDAT data must be.
+  const std::size_t stream_size = libdeflate_zlib_compress(
+      compressor_.get(), filtered_.data(), filtered_.size(), stream, stream_bound);
   std::uint8_t* const iend = finish_chunk(idat, "IDAT", stream_size);
   std::uint8_t* const file_end = finish_chunk(iend, "IEND", 0);
   return {file, static_cast<std::size_t>(file_end - file)};

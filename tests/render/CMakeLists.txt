@@ -15,5 +15,5 @@ gtest_discover_tests(render_test
 if(HOPSIM_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(render_bench render_bench.cpp)
-  target_link_libraries(render_bench PRIVATE hopsim_render benchmark::benchmark)
+  target_link_libraries(render_bench PRIVATE hopsim_render benchmark::benchmark ZLIB::ZLIB)
 endif()

@@ -108,7 +108,11 @@ std::vector<std::vector<std::uint8_t>> bench_frames() {
   return frames;
 }
 
-enum class Deflate { RunLength, Libdeflate, Zlib1, Zlib6 };
+// The deflate stage inside the same encoder. HopSim's own run-length
+// deflate, measured against these before it was dropped (commit "PNG files
+// through io/atomic_file", Debian 12, 2 cores): 2.6 ms CPU per frame with
+// files 40 % larger than zlib level 6's; libdeflate level 1 4.2 ms, 13 %.
+enum class Deflate { Libdeflate, Zlib1, Zlib6 };
 
 // zlib on the same SUB-filtered scanlines the encoder deflates: the size
 // reference. The stream alone (PNG framing adds 57 bytes).
@@ -131,8 +135,7 @@ std::size_t zlib_stream_size(const std::vector<std::uint8_t>& rgb, int level,
 void BM_EncodePng(benchmark::State& state) {
   const auto deflate = static_cast<Deflate>(state.range(0));
   const auto frames = bench_frames();
-  hopsim::PngEncoder encoder(deflate == Deflate::Libdeflate ? hopsim::FrameDeflate::Libdeflate
-                                                            : hopsim::FrameDeflate::RunLength);
+  hopsim::PngEncoder encoder;  // as each FrameWriter thread holds one
   std::vector<std::uint8_t> filtered, out;
   std::size_t bytes = 0;
   std::size_t index = 0;
@@ -150,7 +153,6 @@ void BM_EncodePng(benchmark::State& state) {
 }
 BENCHMARK(BM_EncodePng)
     ->ArgName("deflate")
-    ->Arg(static_cast<int>(Deflate::RunLength))
     ->Arg(static_cast<int>(Deflate::Libdeflate))
     ->Arg(static_cast<int>(Deflate::Zlib1))
     ->Arg(static_cast<int>(Deflate::Zlib6))
@@ -167,9 +169,6 @@ void BM_RenderAndWritePng(benchmark::State& state) {
   writer_options.width = kWidth;
   writer_options.height = kHeight;
   writer_options.png_threads = static_cast<int>(state.range(0));
-  writer_options.deflate = state.range(1) == static_cast<int>(Deflate::Libdeflate)
-                               ? hopsim::FrameDeflate::Libdeflate
-                               : hopsim::FrameDeflate::RunLength;
   hopsim::FrameWriter writer(writer_options);
   int frame = 0;
   const double cpu_started = process_cpu_seconds();
@@ -187,11 +186,9 @@ void BM_RenderAndWritePng(benchmark::State& state) {
   std::filesystem::remove_all(directory);
 }
 BENCHMARK(BM_RenderAndWritePng)
-    ->ArgNames({"png_threads", "deflate"})
-    ->Args({1, static_cast<int>(Deflate::RunLength)})
-    ->Args({2, static_cast<int>(Deflate::RunLength)})
-    ->Args({1, static_cast<int>(Deflate::Libdeflate)})
-    ->Args({2, static_cast<int>(Deflate::Libdeflate)})
+    ->ArgName("png_threads")
+    ->Arg(1)
+    ->Arg(2)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
@@ -228,10 +225,9 @@ int main(int argc, char** argv) {
   CounterKeepingReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();
-  const char* deflate_names[] = {"run-length (ours)", "libdeflate level 1", "zlib level 1",
-                                 "zlib level 6"};
-  const double zlib6_kB = reporter.get("BM_EncodePng/deflate:3/real_time", "png_kB");
-  for (int deflate = 0; deflate < 4; ++deflate) {
+  const char* deflate_names[] = {"libdeflate level 1", "zlib level 1", "zlib level 6"};
+  const double zlib6_kB = reporter.get("BM_EncodePng/deflate:2/real_time", "png_kB");
+  for (int deflate = 0; deflate < 3; ++deflate) {
     const std::string name = "BM_EncodePng/deflate:" + std::to_string(deflate) + "/real_time";
     const double kB = reporter.get(name, "png_kB");
     if (kB == 0) continue;

@@ -16,8 +16,6 @@
 #include <thread>
 #include <vector>
 
-#include "hopsim/render/png_encoder.hpp"
-
 namespace hopsim {
 
 struct FrameWriterOptions {
@@ -28,7 +26,6 @@ struct FrameWriterOptions {
   double fps = 30;         // frames per second of video
   int png_threads = 2;     // PNG encoder threads, 1..2
   int queue_frames = 6;    // frames waiting per consumer before submit() blocks
-  FrameDeflate deflate = FrameDeflate::RunLength;  // the PNGs' deflate stage
 };
 
 struct FrameWriterStats {

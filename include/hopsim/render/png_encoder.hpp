@@ -1,6 +1,7 @@
-// The frames' PNG encoder: RGB8 rows, SUB-filtered, deflated, framed as PNG
-// chunks. Scratch memory is kept between calls: fresh megabyte buffers for
-// every frame cost more in page faults than the encoding itself.
+// The frames' PNG encoder: RGB8 rows, SUB-filtered, deflated by libdeflate at
+// level 1, framed as PNG chunks. Scratch memory and the compressor are kept
+// between calls: fresh megabyte buffers for every frame cost more in page
+// faults than the encoding itself. Not thread-safe; use one per thread.
 #pragma once
 
 #include <cstdint>
@@ -13,15 +14,9 @@ struct libdeflate_compressor;
 
 namespace hopsim {
 
-// The deflate stage (measured in render_bench).
-enum class FrameDeflate {
-  RunLength,   // HopSim's own (run_length_deflate)
-  Libdeflate,  // libdeflate, level 1
-};
-
 class PngEncoder {
  public:
-  explicit PngEncoder(FrameDeflate deflate = FrameDeflate::RunLength);
+  PngEncoder();  // throws std::bad_alloc if libdeflate cannot allocate its compressor
   ~PngEncoder();
   PngEncoder(PngEncoder&&) noexcept;
   PngEncoder& operator=(PngEncoder&&) noexcept;
@@ -39,8 +34,7 @@ class PngEncoder {
   struct CompressorDeleter {
     void operator()(libdeflate_compressor* compressor) const;
   };
-  FrameDeflate deflate_;
-  std::unique_ptr<libdeflate_compressor, CompressorDeleter> compressor_;  // Libdeflate only
+  std::unique_ptr<libdeflate_compressor, CompressorDeleter> compressor_;
   std::vector<std::uint8_t> filtered_;  // scanlines, each with its filter byte
   std::vector<std::uint8_t> file_;      // the encoded PNG (sized for the worst case)
 };

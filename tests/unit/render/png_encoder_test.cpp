@@ -52,7 +52,7 @@ std::vector<std::uint8_t> noise(std::size_t size, unsigned seed) {
   return bytes;
 }
 
-class PngEncoderTest : public ::testing::TestWithParam<FrameDeflate> {
+class PngEncoderTest : public ::testing::Test {
  protected:
   void expect_round_trip(int width, int height, const std::vector<std::uint8_t>& rgb, const char* what) {
     const std::span<const std::uint8_t> file = encoder_.encode(width, height, rgb);
@@ -61,10 +61,10 @@ class PngEncoderTest : public ::testing::TestWithParam<FrameDeflate> {
     EXPECT_EQ(back.height, height) << what;
     EXPECT_TRUE(back.rgb == rgb) << what << " " << width << "x" << height;
   }
-  PngEncoder encoder_{GetParam()};
+  PngEncoder encoder_;
 };
 
-TEST_P(PngEncoderTest, LibpngDecodesExactlyWhatWasEncoded) {
+TEST_F(PngEncoderTest, LibpngDecodesExactlyWhatWasEncoded) {
   for (auto [width, height] : {std::pair{1, 1}, {3, 7}, {640, 480}, {999, 2}, {2, 999}}) {
     const std::size_t size = static_cast<std::size_t>(width) * height * 3;
     const std::vector<std::uint8_t> random_bytes = noise(size, 7);
@@ -95,7 +95,7 @@ TEST_P(PngEncoderTest, LibpngDecodesExactlyWhatWasEncoded) {
   expect_round_trip(512, 512, skewed, "skewed");
 }
 
-TEST_P(PngEncoderTest, WritesAValidChunkSequence) {
+TEST_F(PngEncoderTest, WritesAValidChunkSequence) {
   const std::vector<std::uint8_t> rgb = noise(40 * 30 * 3, 5);
   const std::span<const std::uint8_t> file = encoder_.encode(40, 30, rgb);
   constexpr std::uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
@@ -122,30 +122,24 @@ TEST_P(PngEncoderTest, WritesAValidChunkSequence) {
   EXPECT_EQ(types, (std::vector<std::string>{"IHDR", "IDAT", "IEND"}));
 }
 
-TEST_P(PngEncoderTest, IdenticalPixelsGiveIdenticalBytesAcrossEncodersAndSizes) {
+TEST_F(PngEncoderTest, IdenticalPixelsGiveIdenticalBytesAcrossEncodersAndSizes) {
   const std::vector<std::uint8_t> small = noise(8 * 8 * 3, 1), large = noise(300 * 200 * 3, 2);
   const auto first = std::vector<std::uint8_t>(encoder_.encode(8, 8, small).begin(),
                                                encoder_.encode(8, 8, small).end());
   encoder_.encode(300, 200, large);  // scratch memory grows, then is reused
   const std::span<const std::uint8_t> again = encoder_.encode(8, 8, small);
   EXPECT_TRUE(std::equal(again.begin(), again.end(), first.begin(), first.end()));
-  PngEncoder other(GetParam());
+  PngEncoder other;
   const std::span<const std::uint8_t> fresh = other.encode(8, 8, small);
   EXPECT_TRUE(std::equal(fresh.begin(), fresh.end(), first.begin(), first.end()));
 }
 
-TEST_P(PngEncoderTest, RejectsASizeThatDoesNotMatchThePixels) {
+TEST_F(PngEncoderTest, RejectsASizeThatDoesNotMatchThePixels) {
   const std::vector<std::uint8_t> rgb(16 * 16 * 3, 0);
   EXPECT_THROW(encoder_.encode(16, 15, rgb), std::invalid_argument);
   EXPECT_THROW(encoder_.encode(0, 16, {}), std::invalid_argument);
   EXPECT_THROW(encoder_.encode(-16, -16, rgb), std::invalid_argument);
 }
-
-INSTANTIATE_TEST_SUITE_P(Deflates, PngEncoderTest,
-                         ::testing::Values(FrameDeflate::RunLength, FrameDeflate::Libdeflate),
-                         [](const auto& info) {
-                           return info.param == FrameDeflate::RunLength ? "RunLength" : "Libdeflate";
-                         });
 
 }  // namespace
 }  // namespace hopsim
