@@ -97,13 +97,17 @@ FrameWriter::FrameWriter(FrameWriterOptions options) : options_(std::move(option
   thread_cpu_s_.assign(options_.png_threads + 1, 0.0);
 
   if (writes_video) {
-    // "-f mp4" because the temporary name does not end in .mp4.
-    video_temporary_path_ = options_.video_path + ".partial";
+    try {
+      video_file_ = std::make_unique<AtomicOutputFile>(options_.video_path);
+    } catch (const EnvironmentError& error) {
+      throw EnvironmentError(std::string("--video ") + error.what());
+    }
+    // "-f mp4" because the temporary name does not end in .mp4; -y because it exists (empty).
     const std::string command =
         "ffmpeg -y -loglevel error -f rawvideo -pix_fmt rgb24 -s " +
         std::to_string(options_.width) + "x" + std::to_string(options_.height) + " -r " +
         shortest_decimal(options_.fps) + " -i - -c:v libx264 -pix_fmt yuv420p -f mp4 " +
-        shell_quoted(video_temporary_path_);
+        shell_quoted(video_file_->temporary_path());
     ffmpeg_ = popen(command.c_str(), "we");  // e: our end of the pipe is close-on-exec
     if (ffmpeg_ == nullptr) {
       throw EnvironmentError("--video " + options_.video_path +
@@ -128,11 +132,7 @@ FrameWriter::FrameWriter(FrameWriterOptions options) : options_(std::move(option
 
 FrameWriter::~FrameWriter() {
   if (finished_) return;
-  stop_threads();
-  if (!video_temporary_path_.empty()) {
-    std::error_code ignored;
-    std::filesystem::remove(video_temporary_path_, ignored);
-  }
+  stop_threads();  // then video_file_ removes ffmpeg's unfinished file
 }
 
 void FrameWriter::stop_threads() {
@@ -289,17 +289,16 @@ FrameWriterStats FrameWriter::finish() {
   threads_.clear();
   finished_ = true;
 
-  const bool writes_video = !options_.video_path.empty();
-  std::error_code ignored;
   if (failure_ != nullptr) {
-    if (writes_video) std::filesystem::remove(video_temporary_path_, ignored);
+    video_file_.reset();  // removes ffmpeg's unfinished file
     std::rethrow_exception(failure_);
   }
-  if (writes_video && std::rename(video_temporary_path_.c_str(), options_.video_path.c_str()) != 0) {
-    const int rename_errno = errno;
-    std::filesystem::remove(video_temporary_path_, ignored);
-    throw EnvironmentError("--video " + options_.video_path + ": cannot rename the finished video " +
-                           "into place: " + std::generic_category().message(rename_errno));
+  if (video_file_ != nullptr) {
+    try {
+      video_file_->commit();
+    } catch (const EnvironmentError& error) {
+      throw EnvironmentError(std::string("--video ") + error.what());
+    }
   }
   FrameWriterStats stats;
   stats.frames = next_index_;

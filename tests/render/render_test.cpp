@@ -476,7 +476,39 @@ TEST(FrameRecorder, WritesAnMp4WhenAsked) {
   options.duration = 0.5;
   EXPECT_EQ(record_fake_run(options, 0.01), 15);
   EXPECT_GT(fs::file_size(options.video_path), 0u);
-  EXPECT_FALSE(fs::exists(options.video_path + ".partial"));
+  EXPECT_EQ(std::distance(fs::directory_iterator(directory.string()), {}), 1) << "no temporary left";
+  // Through a link: the link stays, its target gets the video.
+  fs::create_symlink("target.mp4", directory / "link.mp4");
+  options.video_path = directory / "link.mp4";
+  EXPECT_EQ(record_fake_run(options, 0.01), 15);
+  EXPECT_TRUE(fs::is_symlink(options.video_path));
+  EXPECT_GT(fs::file_size(directory / "target.mp4"), 0u);
+  EXPECT_EQ(std::distance(fs::directory_iterator(directory.string()), {}), 3);
+}
+
+TEST(FrameWriter, AFailedVideoLeavesNothingBehind) {
+  try {
+    FrameWriter::check_ffmpeg_available();
+  } catch (const EnvironmentError&) {
+    GTEST_SKIP() << "ffmpeg not on PATH";
+  }
+  TemporaryDirectory directory;
+  FrameWriterOptions options;
+  options.video_path = directory / "run.mp4";
+  options.width = 64;
+  options.height = 48;
+  {
+    FrameWriter writer(options);
+    writer.submit(std::vector<std::uint8_t>(64 * 48 * 3, 90));
+  }  // destroyed unfinished: a failed run
+  EXPECT_EQ(std::distance(fs::directory_iterator(directory.string()), {}), 0);
+  options.video_path = directory / "missing/run.mp4";
+  try {
+    FrameWriter writer(options);
+    FAIL() << "expected EnvironmentError";
+  } catch (const EnvironmentError& error) {
+    EXPECT_EQ(std::string(error.what()).rfind("--video " + options.video_path, 0), 0u) << error.what();
+  }
 }
 
 TEST(FrameWriter, WriterErrorsSurfaceAsEnvironmentErrors) {

@@ -19,6 +19,9 @@ class AtomicOutputFile {
 
   std::FILE* stream() { return stream_; }
   const std::string& path() const { return path_; }
+  // The file written until commit (the path itself when written in place),
+  // for a program that writes the output by name (ffmpeg): commit renames it.
+  const std::string& temporary_path() const { return temporary_; }
   void commit();  // flush, close, rename; throws EnvironmentError (e.g. disk full)
   // Closes and keeps what was written so far under the final name (an interrupted run's log).
   void commit_partial() noexcept;

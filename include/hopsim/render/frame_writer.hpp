@@ -16,6 +16,8 @@
 #include <thread>
 #include <vector>
 
+#include "hopsim/io/atomic_file.hpp"
+
 namespace hopsim {
 
 struct FrameWriterOptions {
@@ -39,8 +41,9 @@ class FrameWriter {
   // executable ffmpeg is on PATH. Call before the run starts.
   static void check_ffmpeg_available();
 
-  // Starts the writer threads and, for video, ffmpeg writing to a temporary
-  // name next to video_path. Throws EnvironmentError if ffmpeg cannot start.
+  // Starts the writer threads and, for video, ffmpeg writing the temporary of
+  // an AtomicOutputFile for video_path (a link stays a link). Throws
+  // EnvironmentError if the video cannot be created or ffmpeg cannot start.
   explicit FrameWriter(FrameWriterOptions options);
   // Stops without finishing: the video's temporary file is removed.
   ~FrameWriter();
@@ -99,7 +102,7 @@ class FrameWriter {
   std::vector<double> thread_cpu_s_;  // s, CPU time per writer thread (png..., video)
   std::vector<std::thread> threads_;
   std::FILE* ffmpeg_ = nullptr;       // pipe to ffmpeg's stdin, owned
-  std::string video_temporary_path_;
+  std::unique_ptr<AtomicOutputFile> video_file_;  // what ffmpeg writes, renamed into place by finish()
   bool finished_ = false;
 };
 
