@@ -1,21 +1,8 @@
 #include "hopsim/io/number_format.hpp"
 
-#include <charconv>
 #include <cstdio>
 
 namespace hopsim {
-namespace {
-
-// Longest shortest form of a double: "-2.2250738585072014e-308", 24 characters.
-constexpr int kShortestMax = 32;
-
-}  // namespace
-
-void append_shortest_decimal(std::string& out, double value) {
-  char buffer[kShortestMax];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  out.append(buffer, result.ptr);
-}
 
 std::string shortest_decimal(double value) {
   std::string out;
