@@ -22,8 +22,7 @@ double median(std::vector<double> values) {
 RunStatistics::RunStatistics(double window_start_s, int leg_count)
     : window_start_(window_start_s), leg_count_(leg_count) {}
 
-void RunStatistics::on_step(const Simulation& sim) {
-  const Estimate& e = sim.estimate();
+void RunStatistics::add(const Estimate& e) {
   const double t = e.time;
   const bool in_window = t >= window_start_ - 1e-9;
   bool ground = false;

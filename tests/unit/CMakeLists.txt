@@ -10,7 +10,7 @@ hopsim_add_test(unit_control LABELS unit control SOURCES
 hopsim_add_test(unit_model LABELS unit model SOURCES model/ode_runtime_test.cpp model/model_bodies_test.cpp
   model/model_test.cpp)
 hopsim_add_test(unit_run LABELS unit run SOURCES run/simulation_test.cpp run/summary_test.cpp run/robot_scene_test.cpp
-  run/robot_registry_test.cpp)
+  run/robot_registry_test.cpp run/run_statistics_test.cpp run/telemetry_test.cpp run/run_test.cpp)
 get_property(robot_programs GLOBAL PROPERTY HOPSIM_ROBOT_PROGRAMS)
 add_dependencies(unit_run ${robot_programs})  # the registry test finds each row's program
 hopsim_add_test(unit_io LABELS unit io SOURCES io/atomic_file_test.cpp io/data_paths_test.cpp io/number_format_test.cpp
@@ -22,5 +22,6 @@ hopsim_add_test(unit_render LABELS unit render SOURCES
 hopsim_add_test(unit_study LABELS unit study SOURCES
   study/case_run_test.cpp study/summary_serialization_test.cpp study/worker_pool_test.cpp study/study_csv_test.cpp
   study/study_table_test.cpp study/study_report_test.cpp study/study_runner_test.cpp study/shard_merge_test.cpp
+  study/study_measures_test.cpp
   LIBRARIES hopsim_study)
 target_include_directories(unit_study PRIVATE ${PROJECT_SOURCE_DIR}/tests/study)

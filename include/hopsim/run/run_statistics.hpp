@@ -26,7 +26,8 @@ struct RunMetrics {
 class RunStatistics final : public StepObserver {
  public:
   RunStatistics(double window_start_s, int leg_count);
-  void on_step(const Simulation& sim) override;
+  void on_step(const Simulation& sim) override { add(sim.estimate()); }
+  void add(const Estimate& estimate);  // one step's estimate, in time order
   RunMetrics metrics() const;  // NaN where the window holds nothing to measure
 
  private:

@@ -73,6 +73,7 @@ TEST(Simulation, NoAttitudeControlFallsAndSaysWhy) {
   RunOutcome outcome = run_simulation(spec, request);
   EXPECT_EQ(std::get<bool>(*outcome.summary.find("fell")), true);
   EXPECT_LT(outcome.simulated_s, 30);
+  EXPECT_NEAR(outcome.summary.number("fall_time_s"), outcome.simulated_s, 2 * spec.sim.step);
   const auto& reason = std::get<std::string>(*outcome.summary.find("fall_reason"));
   EXPECT_TRUE(reason.find("pitch") != std::string::npos || reason.find("body touched") != std::string::npos) << reason;
 }
@@ -125,25 +126,6 @@ TEST(Simulation, TelemetryIsBitForBitRepeatable) {
   const std::string first = telemetry_of(spec);
   EXPECT_GT(first.size(), 100000u);
   EXPECT_EQ(first, telemetry_of(spec));
-}
-
-TEST(Telemetry, LogReadsBackThePosesExactly) {
-  const RobotSpec spec = test::shipped_robot("monopod2d.toml");
-  const std::string path = testing::TempDir() + "/hopsim_log.csv";
-  std::FILE* file = std::fopen(path.c_str(), "wb");
-  ASSERT_NE(file, nullptr);
-  Simulation sim(spec, forward(1.2));
-  {
-    TelemetryWriter writer(file, spec.leg_count());
-    for (int n = 0; n < 300; ++n) sim.step(&writer);
-  }
-  std::fclose(file);
-  TelemetryLog log = read_telemetry_log(path, spec.leg_count());
-  ASSERT_EQ(log.times.size(), 300u);
-  // Shortest round-trip formatting: the last row's poses are the pre-step poses of step 299.
-  EXPECT_DOUBLE_EQ(log.times.back(), 299 * spec.sim.step);
-  EXPECT_EQ(log.poses.back().count, 3);
-  std::remove(path.c_str());
 }
 
 }  // namespace
