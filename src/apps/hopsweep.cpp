@@ -101,13 +101,6 @@ void report(const SweepResult& r, const std::string& name, bool merge) {
   for (const auto& file : r.written) std::printf("  wrote %s\n", file.c_str());
 }
 
-// "\"monopod\"|\"biped\"|\"quadruped\"": the registered robots a study can run.
-std::string program_choices() {
-  std::string choices;
-  for (const RobotKind& kind : robot_kinds()) choices += (choices.empty() ? "\"" : "|\"") + kind.name + "\"";
-  return choices;
-}
-
 void apply_overrides(Study& study, std::optional<double> duration, std::optional<int> perturb,
                      std::optional<double> amplitude) {
   if (duration) set_study_duration(study, *duration);
@@ -146,8 +139,8 @@ int run_main(int argc, char** argv) {
   app.footer(
       "Also: hopsweep merge OUT.csv SHARD.csv... [--study STUDY.toml [--duration S] [--perturb N]]\n"
       "(merges shard outputs in case order; see hopsweep merge --help)\n\n"
-      "Study file (TOML): [study] program = " + program_choices() + ", dim, gait (" + kinds_with_gaits(robot_kinds()) +
-      "),\n"
+      "Study file (TOML): [study] program = " + quoted_kind_names(robot_kinds(), "|") + ", dim, gait (" +
+      kinds_with_gaits(robot_kinds()) + "),\n"
       "duration_s, robot (a robot file, relative to the study; default the program's), perturb,\n"
       "perturb_amplitude, title. [base]: robot-file keys every case starts from. Then either [[case]]\n"
       "tables (id = \"...\" plus robot-file keys, e.g. controller.ks = 2600, validated as --set) or one\n"

@@ -21,9 +21,9 @@ const RobotKind* find_kind(RobotKinds kinds, const std::string& name) {
   return nullptr;
 }
 
-std::string quoted_kind_names(RobotKinds kinds) {
+std::string quoted_kind_names(RobotKinds kinds, const std::string& separator) {
   std::string names;
-  for (const RobotKind& kind : kinds) names += (names.empty() ? "\"" : ", \"") + kind.name + "\"";
+  for (const RobotKind& kind : kinds) names += (names.empty() ? "" : separator) + "\"" + kind.name + "\"";
   return names;
 }
 

@@ -46,8 +46,8 @@ std::string dim_rule(const RobotKind& kind);
 
 // The kind called name; nullptr when there is none.
 const RobotKind* find_kind(RobotKinds kinds, const std::string& name);
-// "\"monopod\", \"biped\", \"quadruped\"": the names, for messages.
-std::string quoted_kind_names(RobotKinds kinds);
+// "\"monopod\", \"biped\", \"quadruped\"": the names, for messages (separator ", " or, say, "|").
+std::string quoted_kind_names(RobotKinds kinds, const std::string& separator = ", ");
 // "quadruped": the kinds that run gaits, for messages ("none" when none does).
 std::string kinds_with_gaits(RobotKinds kinds);
 // Throws InputError ("gait \"NAME\": unknown (known gaits: ...)") unless the kind runs the gait.

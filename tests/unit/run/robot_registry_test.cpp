@@ -87,7 +87,11 @@ TEST(RobotRegistry, UnknownNamesAndDimensionsAreErrorsThatListWhatThereIs) {
     registered_robot("hexapod");
     FAIL() << "no error";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), "robot \"hexapod\": not registered (robots: \"monopod\", \"biped\", \"quadruped\")");
+    // Named by the rows, so a new robot's row leaves this test alone.
+    const std::string message = e.what();
+    EXPECT_EQ(message.rfind("robot \"hexapod\": not registered (robots: \"", 0), 0u) << message;
+    for (const RobotEntry& row : robot_registry())
+      EXPECT_NE(message.find("\"" + row.kind.name + "\""), std::string::npos) << message;
   }
   try {
     default_robot_file(registered_robot("biped"), 3);

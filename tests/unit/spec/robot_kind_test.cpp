@@ -74,6 +74,7 @@ TEST(RobotKind, FindsKindsAndNamesThemAndTheirGaits) {
   EXPECT_EQ(find_kind(kTripod, "hopper"), &kTripod[1]);
   EXPECT_EQ(find_kind(kTripod, "biped"), nullptr);
   EXPECT_EQ(quoted_kind_names(kTripod), "\"tripod\", \"hopper\"");
+  EXPECT_EQ(quoted_kind_names(kTripod, "|"), "\"tripod\"|\"hopper\"");
   EXPECT_EQ(kinds_with_gaits(kTripod), "hopper");
   EXPECT_EQ(kinds_with_gaits(RobotKinds(kTripod).first(1)), "none");
   EXPECT_NO_THROW(check_gait(kTripod[1], "forward"));
