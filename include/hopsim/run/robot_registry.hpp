@@ -2,8 +2,9 @@
 // registers its samples. A row is everything HopSim knows of a robot beyond
 // its robot file: what the loader checks (name, dimensions, leg count, key
 // groups, gaits), its program's help line, the shipped robot file for each
-// dimension, its controller factory and its scene. The programs, studies,
-// the robot-file loader and telemetry's leg layout read it, so a new robot is
+// dimension, its controller factory and its scene. The programs, studies
+// and the robot-file loader read it (telemetry's columns and the model's
+// bodies follow the leg count the loader holds a file to), so a new robot is
 // its robot file, its controller, one row here and its tests (README: Adding
 // a robot).
 //
