@@ -1,8 +1,10 @@
 // Every numeric robot-file key of every robot program at the ends of its
 // range, just outside them, and at huge and tiny values, one --set at a time:
-// a value outside the range exits 2 with one line naming the key and writes
-// nothing; an accepted value runs to a normal end, fallen or not (what ODE
-// cannot integrate ends the run as a fall). Never a signal, never a core dump.
+// the loader refuses a value outside the range in one line naming the key
+// (checked in this process: starting a program per refusal doubled the test's
+// time); the program runs an accepted value to a normal end, fallen or not
+// (what ODE cannot integrate ends the run as a fall). Never a signal, never a
+// core dump.
 // The cases come from the schema, so a new key is covered as it is added.
 #include <gtest/gtest.h>
 
@@ -10,6 +12,7 @@
 #include <limits>
 
 #include "cli_fixture.hpp"
+#include "hopsim/core/errors.hpp"
 #include "hopsim/io/number_format.hpp"
 #include "hopsim/io/toml_schema.hpp"
 #include "hopsim/run/robot_registry.hpp"
@@ -92,25 +95,37 @@ std::string toml_value(const KeyCase& c, double v) {
 
 class ExtremeValues : public ProgramCli, public testing::WithParamInterface<KeyCase> {};
 
+// The loader's refusal of `set` on the program's default file, or "" when it loads.
+std::string refusal(const KeyCase& c, const std::string& set) {
+  try {
+    (void)test::shipped_robot(c.robot_file, {parse_override(set)});
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
 TEST_P(ExtremeValues, RefusedWithTheKeyOrRunToANormalEnd) {
   const KeyCase& c = GetParam();
   for (double v : trial_values(c.rule)) {
     const std::string set = c.rule.key + "=" + toml_value(c, v);
-    const bool allowed = c.rule.allowed().contains(v);
-    const Result r = run("--duration 0.5 --quiet --summary-json out.json --set '" + set + "'", c.program);
-    ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 2) << c.program << " --set " << set << ": exit " << r.exit_code
-                                                      << " (-1: killed by a signal)\n" << r.err;
-    if (!allowed) {
-      EXPECT_EQ(r.exit_code, 2) << c.program << " --set " << set << " is outside " << c.rule.describe_allowed();
-      EXPECT_NE(r.err.find(c.rule.key + ": "), std::string::npos) << set << ": " << r.err;
-      EXPECT_NE(r.err.find("must be"), std::string::npos) << set << ": " << r.err;
+    const std::string refused = refusal(c, set);
+    if (!c.rule.allowed().contains(v)) {
+      EXPECT_FALSE(refused.empty()) << c.program << " --set " << set << " is outside " << c.rule.describe_allowed();
+      EXPECT_NE(refused.find(c.rule.key + ": "), std::string::npos) << set << ": " << refused;
+      EXPECT_NE(refused.find("must be"), std::string::npos) << set << ": " << refused;
     }
-    if (r.exit_code == 2) {
-      // Refused (accepted values too may break a relation: a stop past the other, a cut-off past Nyquist).
-      EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << set << ": " << r.err;
-      EXPECT_FALSE(fs::exists(dir_ / "out.json")) << set << ": nothing written for bad input";
+    if (!refused.empty()) {
+      // Refused (accepted values too may break a relation: a stop past the
+      // other, a cut-off past Nyquist) in one line, which every program prints
+      // as it is, exiting 2 and writing nothing (bad_input_cli tests that path).
+      EXPECT_EQ(refused.find('\n'), std::string::npos) << set << ": " << refused;
       continue;
     }
+    // What loads must run to a normal end in the program itself.
+    const Result r = run("--duration 0.5 --quiet --summary-json out.json --set '" + set + "'", c.program);
+    ASSERT_EQ(r.exit_code, 0) << c.program << " --set " << set << ": exit " << r.exit_code
+                              << " (-1: killed by a signal)\n" << r.err;
     test::JsonValue summary;
     ASSERT_NO_THROW(summary = test::parse_json(slurp(dir_ / "out.json"))) << set;
     ASSERT_EQ(summary.at("fell").type, test::JsonValue::Type::Boolean) << set;
