@@ -6,7 +6,8 @@ hopsim_add_test(unit_spec LABELS unit spec SOURCES spec/robot_spec_test.cpp spec
 hopsim_add_test(unit_estimate LABELS unit estimate SOURCES estimate/estimator_test.cpp)
 hopsim_add_test(unit_control LABELS unit control SOURCES
   control/raibert_laws_test.cpp control/leg_state_machine_test.cpp control/virtual_leg_test.cpp
-  control/monopod_controller_test.cpp control/biped_controller_test.cpp control/quadruped_controller_test.cpp)
+  control/monopod_controller_test.cpp control/biped_controller_test.cpp control/quadruped_controller_test.cpp
+  control/controller_test.cpp)
 hopsim_add_test(unit_model LABELS unit model SOURCES model/ode_runtime_test.cpp model/model_bodies_test.cpp
   model/model_test.cpp)
 hopsim_add_test(unit_run LABELS unit run SOURCES run/simulation_test.cpp run/summary_test.cpp run/robot_scene_test.cpp
