@@ -17,4 +17,11 @@ std::string fixed_decimal(double value, int decimals) {
   return out;
 }
 
+std::string significant_decimal(double value, int digits) {
+  const int length = std::snprintf(nullptr, 0, "%.*g", digits, value);
+  std::string out(static_cast<size_t>(length), '\0');
+  std::snprintf(out.data(), out.size() + 1, "%.*g", digits, value);
+  return out;
+}
+
 }  // namespace hopsim

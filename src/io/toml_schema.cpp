@@ -5,20 +5,13 @@
 #include <sstream>
 
 #include "hopsim/core/errors.hpp"
+#include "hopsim/io/number_format.hpp"
 
 namespace hopsim {
 
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-// A value as messages show it: ten digits, so 0.1 + 0.2 reads 0.3.
-std::string show(double v) {
-  std::ostringstream out;
-  out.precision(10);
-  out << v;
-  return out.str();
-}
 
 std::string join(const std::vector<std::string>& items, const std::string& separator, const std::string& quote = "") {
   std::string out;
@@ -47,10 +40,10 @@ double checked_number(const toml::node& node, const KeyRule& rule, const ValueOr
   double value = 0;
   if (!as_number(node, value)) origin.fail(rule.key, element + "must be a number, got " + type_name(node));
   if (!rule.domain.contains(value))
-    origin.fail(rule.key, element + "must be " + rule.domain.describe() + ", got " + show(value));
+    origin.fail(rule.key, element + "must be " + rule.domain.describe() + ", got " + message_decimal(value));
   const Range allowed = rule.allowed();
   if (!allowed.contains(value))
-    origin.fail(rule.key, element + "must be " + with_unit(allowed.describe(), rule.unit) + ", got " + show(value));
+    origin.fail(rule.key, element + "must be " + with_unit(allowed.describe(), rule.unit) + ", got " + message_decimal(value));
   return value;
 }
 
@@ -100,19 +93,26 @@ Range Range::intersect(const Range& other) const {
 }
 
 std::string Range::describe() const {
-  std::ostringstream out;
-  out.precision(6);
+  const auto number = [](double v) { return significant_decimal(v, 6); };
   const bool has_min = min > -kInf, has_max = max < kInf;
-  if (has_min && has_max)
-    out << (min_open ? "(" : "[") << min << ", " << max << (max_open ? ")" : "]");
-  else if (has_min)
-    out << (min_open ? "> " : ">= ") << min;
-  else if (has_max)
-    out << (max_open ? "< " : "<= ") << max;
-  else
-    out << "any finite number";
-  if (allow_infinite) out << " or inf";
-  return out.str();
+  std::string out;  // appended piece by piece: "(" + text trips GCC 12's -Wrestrict
+  if (has_min && has_max) {
+    out += min_open ? "(" : "[";
+    out += number(min);
+    out += ", ";
+    out += number(max);
+    out += max_open ? ")" : "]";
+  } else if (has_min) {
+    out += min_open ? "> " : ">= ";
+    out += number(min);
+  } else if (has_max) {
+    out += max_open ? "< " : "<= ";
+    out += number(max);
+  } else {
+    out += "any finite number";
+  }
+  if (allow_infinite) out += " or inf";
+  return out;
 }
 
 Range any_finite() { return {}; }

@@ -11,6 +11,7 @@
 #include <variant>
 
 #include "hopsim/core/errors.hpp"
+#include "hopsim/io/number_format.hpp"
 #include "hopsim/io/toml_schema.hpp"
 
 namespace hopsim {
@@ -243,13 +244,6 @@ void apply_override(toml::table& table, const Override& override_entry, const st
   insert_at_path(table, override_entry.key, *parsed.get("value"), context, file);
 }
 
-std::string show(double v) {
-  std::ostringstream out;
-  out.precision(10);
-  out << v;
-  return out.str();
-}
-
 bool holds_key(const RobotKind& kind, const std::string& key) {
   const RobotKey* row = find_row(key);
   return row && (row->group & kind.key_groups);
@@ -258,18 +252,18 @@ bool holds_key(const RobotKind& kind, const std::string& key) {
 void check_relations(const RobotSpec& spec, const RobotKind& kind, const ValueOrigin& origin) {
   const SliderSpec& s = spec.slider;
   if (s.lower_stop > s.upper_stop)
-    origin.fail("slider.lower_stop", "must be <= slider.upper_stop (" + show(s.upper_stop) + "), got " +
-                                          show(s.lower_stop));
+    origin.fail("slider.lower_stop", "must be <= slider.upper_stop (" + message_decimal(s.upper_stop) + "), got " +
+                                          message_decimal(s.lower_stop));
   if (holds_key(kind, "slider.middle_stop") && (s.middle_stop < s.lower_stop || s.middle_stop > s.upper_stop))
     origin.fail("slider.middle_stop", "must lie in [slider.lower_stop, slider.upper_stop] = [" +
-                                          show(s.lower_stop) + ", " + show(s.upper_stop) + "], got " +
-                                          show(s.middle_stop));
+                                          message_decimal(s.lower_stop) + ", " + message_decimal(s.upper_stop) + "], got " +
+                                          message_decimal(s.middle_stop));
   double nyquist_hz = 0.5 / spec.sim.step;
   for (auto [key, value] : {std::pair{"estimator.velocity_cutoff_hz", spec.estimator.velocity_cutoff_hz},
                             std::pair{"estimator.contact_cutoff_hz", spec.estimator.contact_cutoff_hz}}) {
     if (value >= nyquist_hz)
-      origin.fail(key, "must be below the Nyquist rate 1/(2*sim.step) = " + show(nyquist_hz) + " Hz, got " +
-                           show(value));
+      origin.fail(key, "must be below the Nyquist rate 1/(2*sim.step) = " + message_decimal(nyquist_hz) + " Hz, got " +
+                           message_decimal(value));
   }
   if (spec.leg_count() != kind.leg_count)
     origin.fail("hips.positions", "a " + kind.name + " has " + std::to_string(kind.leg_count) + " hips, got " +

@@ -1,5 +1,5 @@
 // Numbers as text, one way for every output (telemetry, summaries, study
-// CSVs and reports, the ffmpeg command line).
+// CSVs and reports, the ffmpeg command line, messages).
 #pragma once
 
 #include <charconv>
@@ -23,5 +23,12 @@ inline void append_shortest_decimal(std::string& out, double value) {
 
 // printf's "%.*f": decimals digits after the point, for tables people read.
 std::string fixed_decimal(double value, int decimals);
+
+// printf's "%.*g": at most `digits` significant digits.
+std::string significant_decimal(double value, int digits);
+
+// A value quoted in a message ("got 1e+300"): ten significant digits, so a
+// value typed as 0.3 reads 0.3 even after arithmetic.
+inline std::string message_decimal(double value) { return significant_decimal(value, 10); }
 
 }  // namespace hopsim

@@ -98,5 +98,20 @@ TEST(FixedDecimal, LongValuesAreWrittenWhole) {
   EXPECT_EQ(std::strtod(text.c_str(), nullptr), 1e70);
 }
 
+TEST(SignificantDecimal, AtMostTheDigitsAskedInTheShorterForm) {
+  EXPECT_EQ(significant_decimal(0.001, 6), "0.001");
+  EXPECT_EQ(significant_decimal(10000, 6), "10000");
+  EXPECT_EQ(significant_decimal(1e-5, 6), "1e-05");
+  EXPECT_EQ(significant_decimal(3.14159265, 3), "3.14");
+  EXPECT_EQ(significant_decimal(1234567, 6), "1.23457e+06");
+}
+
+TEST(MessageDecimal, TenDigitsSoArithmeticDoesNotShow) {
+  EXPECT_EQ(message_decimal(0.1 + 0.2), "0.3");
+  EXPECT_EQ(message_decimal(1e300), "1e+300");
+  EXPECT_EQ(message_decimal(-2.5), "-2.5");
+  EXPECT_EQ(message_decimal(100), "100");
+}
+
 }  // namespace
 }  // namespace hopsim
