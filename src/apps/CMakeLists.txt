@@ -25,3 +25,6 @@ endforeach()
 
 add_executable(hopsweep hopsweep.cpp)
 target_link_libraries(hopsweep PRIVATE hopsim_study CLI11::CLI11)
+
+add_executable(hopplot hopplot.cpp)
+target_link_libraries(hopplot PRIVATE hopsim_run CLI11::CLI11)

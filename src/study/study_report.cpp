@@ -1,20 +1,17 @@
 #include "hopsim/study/study_report.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <filesystem>
 #include <map>
 #include <sstream>
 
 #include "hopsim/core/errors.hpp"
 #include "hopsim/io/atomic_file.hpp"
+#include "hopsim/io/gnuplot.hpp"
 #include "hopsim/io/number_format.hpp"
 #include "hopsim/study/study_measures.hpp"
 
@@ -134,32 +131,10 @@ std::string study_markdown(const Study& study, const StudyTable& table, const st
   return out.str();
 }
 
-namespace {
-
-bool on_path(const std::string& program) {
-  const char* path = std::getenv("PATH");
-  if (!path) return false;
-  std::istringstream dirs(path);
-  std::string dir;
-  while (std::getline(dirs, dir, ':'))
-    if (!dir.empty() && ::access((dir + "/" + program).c_str(), X_OK) == 0) return true;
-  return false;
-}
-
-std::string gnuplot_quote(const std::string& text) {
-  std::string out = "\"";
-  for (char c : text) out += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
-  return out + "\"";
-}
-
-}  // namespace
 
 std::string write_stability_map(const Study& study, const StudyTable& table, const std::vector<CsvRow>& rows,
                                 const std::string& png_path) {
   if (study.axes.size() != 2) return "";
-  if (!on_path("gnuplot"))
-    return "gnuplot not found on PATH: stability map " + png_path +
-           " not written (install gnuplot: apt-get install gnuplot)";
   const GridAxis& across = study.axes[0];
   const GridAxis& down = study.axes[1];
   auto position = [](const GridAxis& axis, const std::string& value) {
@@ -184,11 +159,8 @@ std::string write_stability_map(const Study& study, const StudyTable& table, con
       out += (i ? ", " : "") + gnuplot_quote(axis.values[i]) + " " + std::to_string(i);
     return out + ")";
   };
-  const std::string temporary = png_path + ".tmp-" + std::to_string(::getpid());
   std::ostringstream script;
-  script << "set terminal pngcairo size 900,700 font 'sans,10'\n"
-         << "set output " << gnuplot_quote(temporary) << "\n"
-         << "set title "
+  script << "set title "
          << gnuplot_quote((study.title.empty() ? study.name : study.title) + " (" + shortest_decimal(study.duration_s) +
                           " s runs" +
                           (study.perturb_runs > 0 ? ", ensembles of " + std::to_string(study.perturb_runs) : "") + ")")
@@ -209,21 +181,7 @@ std::string write_stability_map(const Study& study, const StudyTable& table, con
                                           "' title 'some runs fell', \\\n"
                                     : "")
          << "  keyentry with boxes fs solid lc rgb '" << colours[3] << "' title 'fell'\n";
-  std::fflush(nullptr);
-  std::FILE* pipe = ::popen("gnuplot", "w");
-  if (!pipe) return "cannot start gnuplot: stability map " + png_path + " not written";
-  const std::string text = script.str();
-  std::fwrite(text.data(), 1, text.size(), pipe);
-  const int status = ::pclose(pipe);
-  if (status != 0) {
-    std::remove(temporary.c_str());
-    return "gnuplot failed (status " + std::to_string(status) + "): stability map " + png_path + " not written";
-  }
-  if (std::rename(temporary.c_str(), png_path.c_str()) != 0) {
-    std::remove(temporary.c_str());
-    throw EnvironmentError(png_path + ": cannot rename into place (" + std::string(std::strerror(errno)) + ")");
-  }
-  return "";
+  return write_gnuplot_figure("stability map", png_path, "pngcairo size 900,700 font 'sans,10'", script.str());
 }
 
 std::string companion_path(const std::string& csv_path, const std::string& extension) {
@@ -241,9 +199,10 @@ StudyReports write_study_reports(const Study& study, const StudyTable& table, co
   if (study.axes.size() == 2) {
     const std::string png = companion_path(csv_path, ".png");
     std::string warning = write_stability_map(study, table, rows, png);
-    if (warning.empty())
+    if (warning.empty()) {
       reports.written.push_back(png);
-    else
+      reports.written.push_back(gnuplot_script_path(png));
+    } else
       reports.warnings.push_back(warning);
   }
   return reports;

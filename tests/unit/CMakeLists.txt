@@ -14,7 +14,8 @@ hopsim_add_test(unit_run LABELS unit run SOURCES run/simulation_test.cpp run/sum
   run/robot_registry_test.cpp run/run_statistics_test.cpp run/telemetry_test.cpp run/run_test.cpp)
 get_property(robot_programs GLOBAL PROPERTY HOPSIM_ROBOT_PROGRAMS)
 add_dependencies(unit_run ${robot_programs})  # the registry test finds each row's program
-hopsim_add_test(unit_io LABELS unit io SOURCES io/atomic_file_test.cpp io/data_paths_test.cpp io/number_format_test.cpp
+hopsim_add_test(unit_io LABELS unit io SOURCES io/atomic_file_test.cpp io/data_paths_test.cpp io/gnuplot_test.cpp
+  io/number_format_test.cpp
   io/toml_schema_test.cpp)
 hopsim_add_test(unit_render LABELS unit render SOURCES
   render/camera_test.cpp render/shape_mesh_test.cpp render/sky_and_ground_test.cpp render/textures_test.cpp

@@ -166,6 +166,10 @@ TEST_F(StabilityMap, GnuplotGetsTheCellsAndTheMapIsRenamedIntoPlace) {
   // Cells: across index, down index, colour (green: all conditions, light green: stable, red: fell).
   EXPECT_TRUE(contains(script, "$cells << EOD\n0 0 0x1a9850\n0 1 0xa6d96a\n1 0 0xd73027\nEOD\n")) << script;
   EXPECT_FALSE(contains(script, "some runs fell")) << script;  // single runs: all or nothing
+  // The script is kept beside the map, drawing to the map itself.
+  const std::string kept = test::slurp(dir_ / "map.gp");
+  EXPECT_TRUE(contains(kept, "set output \"" + png + "\"\n")) << kept;
+  EXPECT_EQ(kept.substr(kept.find("set title")), script.substr(script.find("set title")));
 }
 
 TEST_F(StabilityMap, EnsemblesWithSomeRunsFallenGetTheirOwnColour) {
@@ -189,6 +193,7 @@ TEST_F(StabilityMap, AFailingGnuplotIsAWarningAndLeavesNothing) {
   const std::string warning = write_stability_map(study, table, three_rows(study, table), (dir_ / "map.png").string());
   EXPECT_TRUE(contains(warning, "gnuplot failed")) << warning;
   EXPECT_FALSE(fs::exists(dir_ / "map.png"));
+  EXPECT_FALSE(fs::exists(dir_ / "map.gp"));
   EXPECT_FALSE(any_temporary());
 }
 
@@ -222,7 +227,8 @@ TEST_F(StabilityMap, ReportsAreTheMarkdownBesideTheCsvAndTheMapForAGrid) {
 
   fake_gnuplot("out=$(sed -n 's/^set output \"\\(.*\\)\"$/\\1/p')\n: > \"$out\"\n");
   const StudyReports with_gnuplot = write_study_reports(study, table, rows, (dir_ / "g.csv").string());
-  EXPECT_EQ(with_gnuplot.written, (std::vector<std::string>{(dir_ / "g.md").string(), (dir_ / "g.png").string()}));
+  EXPECT_EQ(with_gnuplot.written, (std::vector<std::string>{(dir_ / "g.md").string(), (dir_ / "g.png").string(),
+                                                            (dir_ / "g.gp").string()}));
   EXPECT_TRUE(with_gnuplot.warnings.empty());
   EXPECT_TRUE(fs::exists(dir_ / "g.png"));
 }
