@@ -1,5 +1,6 @@
 // Parsing a program's command line the same way everywhere: --help prints
-// and exits 0; a parse error prints one line and exits 2.
+// and exits 0; a parse error prints one line and exits 2. And the errors a
+// program's body throws as one line and an exit code.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -25,6 +26,24 @@ inline std::optional<int> parse_command_line(CLI::App& app, int argc, char** arg
     return kExitInput;
   }
   return std::nullopt;
+}
+
+// Runs body(): bad input exits 2, a failing environment 1, each as one line
+// "program: message" on stderr.
+template <class Body>
+int run_reporting_errors(const char* program, Body&& body) {
+  try {
+    return body();
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "%s: %s\n", program, e.what());
+    return kExitInput;
+  } catch (const EnvironmentError& e) {
+    std::fprintf(stderr, "%s: %s\n", program, e.what());
+    return kExitEnvironment;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: internal error: %s\n", program, e.what());
+    return kExitEnvironment;
+  }
 }
 
 }  // namespace hopsim

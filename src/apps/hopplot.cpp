@@ -161,17 +161,5 @@ int run_main(int argc, char** argv) {
 }  // namespace hopsim
 
 int main(int argc, char** argv) {
-  using namespace hopsim;
-  try {
-    return run_main(argc, argv);
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "hopplot: %s\n", e.what());
-    return kExitInput;
-  } catch (const EnvironmentError& e) {
-    std::fprintf(stderr, "hopplot: %s\n", e.what());
-    return kExitEnvironment;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "hopplot: internal error: %s\n", e.what());
-    return kExitEnvironment;
-  }
+  return hopsim::run_reporting_errors("hopplot", [&] { return hopsim::run_main(argc, argv); });
 }

@@ -236,16 +236,5 @@ int merge_main(int argc, char** argv) {
 int main(int argc, char** argv) {
   using namespace hopsim;
   const bool merge = argc > 1 && std::string(argv[1]) == "merge";
-  try {
-    return merge ? merge_main(argc - 1, argv + 1) : run_main(argc, argv);
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "hopsweep: %s\n", e.what());
-    return kExitInput;
-  } catch (const EnvironmentError& e) {
-    std::fprintf(stderr, "hopsweep: %s\n", e.what());
-    return kExitEnvironment;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "hopsweep: internal error: %s\n", e.what());
-    return kExitEnvironment;
-  }
+  return run_reporting_errors("hopsweep", [&] { return merge ? merge_main(argc - 1, argv + 1) : run_main(argc, argv); });
 }

@@ -17,6 +17,13 @@ inline RobotSpec shipped_robot(const std::string& file, const std::vector<Overri
   return load_robot(robot_path(file), overrides, gait);
 }
 
+// Run forward along x at `speed` m/s.
+inline MotionCommand forward(double speed) {
+  MotionCommand command;
+  command.velocity = {speed, 0};
+  return command;
+}
+
 inline std::string program(const std::string& name) { return std::string(HOPSIM_BINARY_DIR) + "/" + name; }
 
 }  // namespace hopsim::test

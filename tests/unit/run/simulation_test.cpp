@@ -14,12 +14,6 @@
 namespace hopsim {
 namespace {
 
-MotionCommand forward(double speed) {
-  MotionCommand command;
-  command.velocity = {speed, 0};
-  return command;
-}
-
 struct FinalState {
   Vec3 position;
   double pitch;
@@ -39,13 +33,13 @@ TEST(Simulation, TwoRunsInOneProcessDoNotInterfere) {
   const InitialConditions spin = perturbed_start(3, 7, 0.01);
   const int steps = 1200;
 
-  Simulation alone_a(planar, forward(1.2));
+  Simulation alone_a(planar, test::forward(1.2));
   for (int n = 0; n < steps; ++n) alone_a.step();
-  Simulation alone_b(spatial, forward(0.5), spin);
+  Simulation alone_b(spatial, test::forward(0.5), spin);
   for (int n = 0; n < steps; ++n) alone_b.step();
 
-  Simulation a(planar, forward(1.2));
-  Simulation b(spatial, forward(0.5), spin);
+  Simulation a(planar, test::forward(1.2));
+  Simulation b(spatial, test::forward(0.5), spin);
   for (int n = 0; n < steps; ++n) {
     a.step();
     b.step();
@@ -58,7 +52,7 @@ TEST(Simulation, TwoRunsInOneProcessDoNotInterfere) {
 TEST(Simulation, SetUpIsSilent) {
   // The reference's 3D set-up made ODE warn about a zero-length vector in dRFrom2Axes.
   const int before = ode_message_count();
-  Simulation sim(test::shipped_robot("monopod3d.toml"), forward(1.2));
+  Simulation sim(test::shipped_robot("monopod3d.toml"), test::forward(1.2));
   for (int n = 0; n < 400; ++n) sim.step();
   EXPECT_EQ(ode_message_count(), before);
 }
@@ -67,7 +61,7 @@ TEST(Simulation, NoAttitudeControlFallsAndSaysWhy) {
   // With the stance gains zeroed the body tips over: the run stops at the fall.
   RobotSpec spec = test::shipped_robot("monopod2d.toml", {{"controller.k3", "0"}, {"controller.k4", "0"}});
   RunRequest request;
-  request.command = forward(1.2);
+  request.command = test::forward(1.2);
   request.initial = perturbed_start(2, 1, 0.01);
   request.duration_s = 30;
   RunOutcome outcome = run_simulation(spec, request);
@@ -83,7 +77,7 @@ TEST(Simulation, LeavingTheSaneEnvelopeStopsTheRunAsAFall) {
   // stopped at once, with the reason, instead of integrated to the end.
   InitialConditions launched;
   launched.position_offset = {0, 0, 25};
-  Simulation sim(test::shipped_robot("monopod2d.toml"), forward(1.2), launched);
+  Simulation sim(test::shipped_robot("monopod2d.toml"), test::forward(1.2), launched);
   EXPECT_FALSE(sim.step());
   EXPECT_TRUE(sim.fall().fell);
   EXPECT_EQ(sim.fall().time, 0);
@@ -94,7 +88,7 @@ TEST(Simulation, LeavingTheSaneEnvelopeStopsTheRunAsAFall) {
 
 std::string telemetry_of(const RobotSpec& spec) {
   RunRequest request;
-  request.command = forward(1.0);
+  request.command = test::forward(1.0);
   request.duration_s = 3;
   return test::telemetry_bytes(spec, request);
 }
@@ -104,7 +98,7 @@ TEST(Simulation, WhatODECannotIntegrateEndsTheRunAsAFallAndSparesOtherRuns) {
   // normalisation an unusable value; its failed check must end this run, not the process.
   const RobotSpec good = test::shipped_robot("monopod2d.toml");
   const auto run_alone = [&] {
-    Simulation sim(good, forward(1.2));
+    Simulation sim(good, test::forward(1.2));
     while (sim.steps() < 400 && sim.step()) {
     }
     return final_state(sim);
@@ -112,7 +106,7 @@ TEST(Simulation, WhatODECannotIntegrateEndsTheRunAsAFallAndSparesOtherRuns) {
   const FinalState before = run_alone();
   RobotSpec heavy = good;
   heavy.body.mass = 1e300;
-  Simulation sim(heavy, forward(1.2));
+  Simulation sim(heavy, test::forward(1.2));
   while (sim.steps() < 400 && sim.step()) {
   }
   ASSERT_TRUE(sim.fall().fell);

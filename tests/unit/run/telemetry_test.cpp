@@ -13,18 +13,12 @@
 namespace hopsim {
 namespace {
 
-MotionCommand forward(double speed) {
-  MotionCommand command;
-  command.velocity = {speed, 0};
-  return command;
-}
-
 // `steps` steps of the shipped robot's telemetry, as the file --csv writes.
 std::string telemetry_text(const RobotSpec& spec, int steps) {
   const std::string path = testing::TempDir() + "/hopsim_telemetry_text.csv";
   std::FILE* file = std::fopen(path.c_str(), "wb");
   EXPECT_NE(file, nullptr);
-  Simulation sim(spec, forward(1.2));
+  Simulation sim(spec, test::forward(1.2));
   {
     TelemetryWriter writer(file, spec.leg_count());
     for (int n = 0; n < steps; ++n) sim.step(&writer);
@@ -69,7 +63,7 @@ TEST(Telemetry, LogReadsBackThePosesExactly) {
   const std::string path = testing::TempDir() + "/hopsim_log.csv";
   std::FILE* file = std::fopen(path.c_str(), "wb");
   ASSERT_NE(file, nullptr);
-  Simulation sim(spec, forward(1.2));
+  Simulation sim(spec, test::forward(1.2));
   BodyPoses last_seen;
   {
     TelemetryWriter writer(file, spec.leg_count());

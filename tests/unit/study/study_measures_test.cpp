@@ -76,9 +76,7 @@ TEST(StabilityConditions, AnUnmeasuredConditionFails) {
 TEST(StudyMeasures, SteadyHoppingLandsNearTheNeutralPointAndSettlesInFlight) {
   // The default 2D monopod at 1.2 m/s for 6 s, measured over its last 3 s.
   const RobotSpec spec = test::shipped_robot("monopod2d.toml");
-  MotionCommand command;
-  command.velocity = {1.2, 0};
-  Simulation sim(spec, command);
+  Simulation sim(spec, test::forward(1.2));
   StudyMeasures measures(spec, 3.0);
   while (sim.time() < 6.0 && sim.step(&measures)) {
   }
