@@ -5,11 +5,11 @@
 // script is kept beside the figure (OUT.gp) for restyling.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -38,11 +38,16 @@ LogShape read_log_shape(const std::string& path) {
   std::string header;
   std::getline(in, header);
   LogShape shape;
-  const std::regex leg_column("^leg([0-9]+)_angle_y$");
   std::stringstream names(header);
   for (std::string name; std::getline(names, name, ',');) {
-    std::smatch match;
-    if (std::regex_match(name, match, leg_column)) shape.legs = std::max(shape.legs, std::stoi(match[1].str()));
+    // "leg<N>_angle_y": one per leg.
+    const std::string prefix = "leg", suffix = "_angle_y";
+    if (name.size() <= prefix.size() + suffix.size() || name.compare(0, prefix.size(), prefix) != 0 ||
+        name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0)
+      continue;
+    const std::string number = name.substr(prefix.size(), name.size() - prefix.size() - suffix.size());
+    if (number.find_first_not_of("0123456789") == std::string::npos && number.size() < 4)
+      shape.legs = std::max(shape.legs, std::stoi(number));
   }
   if (shape.legs == 0) throw InputError(path + ":1: no leg1_angle_y column (a log written by --csv is expected)");
   in.clear();
