@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "hopsim/core/errors.hpp"
+#include "hopsim/io/data_paths.hpp"
 #include "hopsim/io/gnuplot.hpp"
 #include "hopsim/run/telemetry.hpp"
 #include "command_line.hpp"
@@ -131,11 +132,6 @@ std::string plot_script(const std::string& data_path, const std::string& title, 
   return out.str();
 }
 
-std::string default_output(const std::string& csv_path) {
-  fs::path path(csv_path);
-  return (path.extension() == ".csv" ? path.replace_extension(".png") : fs::path(csv_path + ".png")).string();
-}
-
 int run_main(int argc, char** argv) {
   CLI::App app(
       "Draws a run's telemetry (a robot program's --csv) as time series in one PNG through gnuplot:\n"
@@ -147,7 +143,7 @@ int run_main(int argc, char** argv) {
   app.add_option("run", csv_path, "telemetry CSV written by --csv")->required();
   app.add_option("-o,--output", png_path, "the PNG to write (default: RUN.png beside RUN.csv)");
   if (auto exit_code = parse_command_line(app, argc, argv, "hopplot")) return *exit_code;
-  if (png_path.empty()) png_path = default_output(csv_path);
+  if (png_path.empty()) png_path = companion_path(csv_path, ".csv", ".png");
   const LogShape shape = read_log_shape(csv_path);
   const std::string terminal = "pngcairo size 1100," + std::to_string(7 * 190 + (shape.left_the_plane ? 560 : 0)) +
                                " font 'sans,9' noenhanced";

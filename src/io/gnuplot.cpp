@@ -4,25 +4,15 @@
 
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
 #include <sstream>
 
 #include "hopsim/core/errors.hpp"
 #include "hopsim/io/atomic_file.hpp"
+#include "hopsim/io/data_paths.hpp"
 
 namespace hopsim {
 
-namespace fs = std::filesystem;
-
-bool gnuplot_on_path() {
-  const char* path = std::getenv("PATH");
-  if (!path) return false;
-  std::istringstream dirs(path);
-  std::string dir;
-  while (std::getline(dirs, dir, ':'))
-    if (!dir.empty() && ::access((dir + "/gnuplot").c_str(), X_OK) == 0) return true;
-  return false;
-}
+bool gnuplot_on_path() { return program_on_path("gnuplot"); }
 
 std::string gnuplot_quote(const std::string& text) {
   std::string out = "\"";
@@ -33,11 +23,7 @@ std::string gnuplot_quote(const std::string& text) {
   return out + "\"";
 }
 
-std::string gnuplot_script_path(const std::string& png_path) {
-  fs::path path(png_path);
-  if (path.extension() == ".png") return path.replace_extension(".gp").string();
-  return png_path + ".gp";
-}
+std::string gnuplot_script_path(const std::string& png_path) { return companion_path(png_path, ".png", ".gp"); }
 
 std::string write_gnuplot_figure(const std::string& what, const std::string& png_path, const std::string& terminal,
                                  const std::string& body) {

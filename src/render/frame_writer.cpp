@@ -17,6 +17,7 @@
 
 #include "hopsim/core/errors.hpp"
 #include "hopsim/render/png_encoder.hpp"
+#include "hopsim/io/data_paths.hpp"
 #include "hopsim/io/number_format.hpp"
 #include "hopsim/io/thread_clock.hpp"
 
@@ -68,22 +69,7 @@ std::exception_ptr as_environment_error(std::string_view context) {
 }  // namespace
 
 void FrameWriter::check_ffmpeg_available() {
-  const char* path = std::getenv("PATH");
-  std::string_view directories = path != nullptr ? path : "";
-  while (true) {
-    const std::size_t colon = directories.find(':');
-    std::filesystem::path directory(directories.substr(0, colon));
-    if (directory.empty()) directory = ".";  // an empty PATH entry means the working directory
-    const std::filesystem::path candidate = directory / "ffmpeg";
-    std::error_code error;
-    if (std::filesystem::is_regular_file(candidate, error) &&
-        access(candidate.c_str(), X_OK) == 0) {
-      return;
-    }
-    if (colon == std::string_view::npos) break;
-    directories.remove_prefix(colon + 1);
-  }
-  throw EnvironmentError("--video: ffmpeg not found on PATH");
+  if (!program_on_path("ffmpeg")) throw EnvironmentError("--video: ffmpeg not found on PATH");
 }
 
 FrameWriter::FrameWriter(FrameWriterOptions options) : options_(std::move(options)) {

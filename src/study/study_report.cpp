@@ -11,6 +11,7 @@
 
 #include "hopsim/core/errors.hpp"
 #include "hopsim/io/atomic_file.hpp"
+#include "hopsim/io/data_paths.hpp"
 #include "hopsim/io/gnuplot.hpp"
 #include "hopsim/io/number_format.hpp"
 #include "hopsim/study/study_measures.hpp"
@@ -184,20 +185,14 @@ std::string write_stability_map(const Study& study, const StudyTable& table, con
   return write_gnuplot_figure("stability map", png_path, "pngcairo size 900,700 font 'sans,10'", script.str());
 }
 
-std::string companion_path(const std::string& csv_path, const std::string& extension) {
-  fs::path path(csv_path);
-  if (path.extension() == ".csv") return path.replace_extension(extension).string();
-  return csv_path + extension;
-}
-
 StudyReports write_study_reports(const Study& study, const StudyTable& table, const std::vector<CsvRow>& rows,
                                  const std::string& csv_path) {
   StudyReports reports;
-  const std::string md = companion_path(csv_path, ".md");
+  const std::string md = companion_path(csv_path, ".csv", ".md");
   write_file_atomically(md, study_markdown(study, table, rows));
   reports.written.push_back(md);
   if (study.axes.size() == 2) {
-    const std::string png = companion_path(csv_path, ".png");
+    const std::string png = companion_path(csv_path, ".csv", ".png");
     std::string warning = write_stability_map(study, table, rows, png);
     if (warning.empty()) {
       reports.written.push_back(png);

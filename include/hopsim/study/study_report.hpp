@@ -22,8 +22,6 @@ std::string study_markdown(const Study& study, const StudyTable& table, const st
 std::string write_stability_map(const Study& study, const StudyTable& table, const std::vector<CsvRow>& rows,
                                 const std::string& png_path);
 
-// Companion file names: OUT.csv -> OUT.md, OUT.png; other names get the extension added.
-std::string companion_path(const std::string& csv_path, const std::string& extension);
 
 struct StudyReports {
   std::vector<std::string> written;   // files written

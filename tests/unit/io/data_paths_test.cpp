@@ -46,5 +46,18 @@ TEST(DataPaths, AnEmptyOverrideIsIgnored) {
   EXPECT_TRUE(fs::is_directory(fs::path(data_directory()) / "robots"));
 }
 
+TEST(CompanionPath, ReplacesItsOwnExtensionOrAddsOne) {
+  EXPECT_EQ(companion_path("out/fig.csv", ".csv", ".md"), "out/fig.md");
+  EXPECT_EQ(companion_path("fig.3-of-4.csv", ".csv", ".png"), "fig.3-of-4.png");
+  EXPECT_EQ(companion_path("results", ".csv", ".md"), "results.md");
+  EXPECT_EQ(companion_path("results.txt", ".csv", ".md"), "results.txt.md");
+  EXPECT_EQ(companion_path("out/run.png", ".png", ".gp"), "out/run.gp");
+}
+
+TEST(ProgramOnPath, FindsAnExecutableInAPathDirectory) {
+  EXPECT_TRUE(program_on_path("sh"));
+  EXPECT_FALSE(program_on_path("hopsim-no-such-program"));
+}
+
 }  // namespace
 }  // namespace hopsim

@@ -111,13 +111,6 @@ TEST(StudyMarkdown, AnEnsembleGridCountsTheFalls) {
   EXPECT_TRUE(contains(md, "F: fell (falls/runs).")) << md;
 }
 
-TEST(CompanionPath, ReplacesTheCsvExtensionOrAddsOne) {
-  EXPECT_EQ(companion_path("out/fig.csv", ".md"), "out/fig.md");
-  EXPECT_EQ(companion_path("fig.3-of-4.csv", ".png"), "fig.3-of-4.png");
-  EXPECT_EQ(companion_path("results", ".md"), "results.md");
-  EXPECT_EQ(companion_path("results.txt", ".md"), "results.txt.md");
-}
-
 // A PATH holding only a fake gnuplot (or none), for the map's tests.
 class StabilityMap : public StudyDirectory {
  protected:
