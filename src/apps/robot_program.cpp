@@ -43,6 +43,8 @@ struct Options {
   std::string robot_file;
   double duration = 10;
   std::optional<double> speed;
+  bool track = false;
+  std::string commands_path;
   std::vector<double> velocity;
   std::vector<double> target;
   std::vector<std::string> sets;
@@ -112,11 +114,12 @@ std::string show(double v) {
 
 MotionCommand motion_command(const Options& o, const RobotSpec& spec) {
   MotionCommand command;
-  const double v_max = spec.controller.max_speed;
+  const double v_max = spec.controller.speed_limit();
+  const char* limit_key = spec.controller.track ? "controller.track_max_speed" : "controller.max_speed";
   auto check_speed = [&](const char* option, double v) {
     if (!std::isfinite(v) || std::abs(v) > v_max)
       throw InputError(std::string(option) + " " + show(v) + ": must be within [-" + show(v_max) + ", " + show(v_max) +
-                       "] m/s (controller.max_speed of " + spec.source + ")");
+                       "] m/s (" + limit_key + " of " + spec.source + ")");
   };
   if (!o.target.empty()) {
     if (o.speed || !o.velocity.empty()) throw InputError("--target: give either --target or --speed/--velocity, not both");
@@ -135,7 +138,7 @@ MotionCommand motion_command(const Options& o, const RobotSpec& spec) {
     command.velocity = {o.velocity[0], o.velocity[1]};
     return command;
   }
-  double speed = o.speed.value_or(v_max);
+  double speed = o.speed.value_or(std::min(spec.controller.max_speed, v_max));
   check_speed("--speed", speed);
   command.velocity = {speed, 0};
   return command;
@@ -223,6 +226,7 @@ int run(const RobotEntry& program, const Options& o) {
       o.robot_file.empty() ? robot_file_path(default_robot_file(program, o.dim)) : o.robot_file;
   std::vector<Override> overrides;
   for (const auto& s : o.sets) overrides.push_back(parse_override(s));
+  if (o.track) overrides.push_back({"controller.track", "true"});
   const RobotSpec spec = load_robot(robot_path, overrides, o.gait);
   if (spec.dim != o.dim && o.robot_file.empty())
     throw InputError(robot_path + ": robot.dim is " + std::to_string(spec.dim) + " but --dim is " + std::to_string(o.dim));
@@ -235,9 +239,12 @@ int run(const RobotEntry& program, const Options& o) {
   if (o.perturb_seed && *o.perturb_seed < 0)
     throw InputError("--perturb-seed " + std::to_string(*o.perturb_seed) + ": must be a whole number >= 0");
   const MotionCommand command = motion_command(o, spec);
+  const CommandSchedule schedule = o.commands_path.empty() ? CommandSchedule{} : load_command_schedule(o.commands_path, spec);
   const FrameRecorderOptions frames = frame_options(o, spec);
   if (!o.replay_path.empty() && !frames.records())
     throw InputError("--replay: give --frames DIR and/or --video FILE.mp4 to render the log into");
+  if (!o.replay_path.empty() && !o.commands_path.empty())
+    throw InputError("--commands: not with --replay (a replay runs no physics)");
   if (!o.replay_path.empty()) check_replay_log(o.replay_path, spec);
   if (frames.records()) FrameRecorder::validate(frames);  // may create the frames directory: inputs are valid
   if (!o.replay_path.empty()) return replay(program, o, spec, frames);
@@ -252,6 +259,7 @@ int run(const RobotEntry& program, const Options& o) {
 
   RunRequest request;
   request.command = command;
+  request.schedule = schedule;
   if (o.perturb_seed) request.initial = perturbed_start(spec.dim, static_cast<std::uint64_t>(*o.perturb_seed), o.perturb_amplitude);
   if (!program.kind.gaits.empty()) request.gait = o.gait;
   request.duration_s = o.duration;
@@ -311,8 +319,14 @@ int run_robot_program(const std::string& name, int argc, char** argv) {
   app.add_option("--robot", o.robot_file, "robot file (default robots/" + default_robot_file(program, o.dim) +
                                               " for the chosen --dim" + std::string(kind.gaits.empty() ? "" : "/--gait") + ")");
   app.add_option("--duration", o.duration, "simulated seconds (default 10)");
-  app.add_option("--speed", o.speed, "forward speed command in m/s (default: the file's controller.max_speed)");
+  app.add_option("--speed", o.speed, "forward speed command in m/s (default: the file's controller.max_speed; with --track at most its track_max_speed)");
   app.add_option("--velocity", o.velocity, "3D only: velocity command VX,VY in m/s")->delimiter(',')->expected(2);
+  app.add_flag("--track", o.track,
+               "tracking mode: a speed loop makes the achieved speed the command (sets controller.track; "
+               "the speed limit becomes controller.track_max_speed)");
+  app.add_option("--commands", o.commands_path,
+                 "timed commands FILE.toml: [[command]] tables with at_s and speed or velocity = [vx, vy] "
+                 "(the command options run until the first)");
   app.add_option("--target", o.target, "run to the point X,Y (m) instead of at a speed")->delimiter(',')->expected(2);
   app.add_option("--set", o.sets, "override a robot-file key, KEY=VALUE (repeatable), e.g. controller.ks=2600")
       ->take_all();

@@ -7,7 +7,7 @@
 namespace hopsim {
 
 BipedController::BipedController(const RobotSpec& spec, const MotionCommand& command)
-    : spec_(spec), command_(command) {}
+    : spec_(spec), command_(command), speed_loop_(spec.controller, spec.sim.step) {}
 
 ControllerOutput BipedController::update(const Estimate& e) {
   const ControllerSpec& gains = spec_.controller;
@@ -20,8 +20,9 @@ ControllerOutput BipedController::update(const Estimate& e) {
   ControllerOutput output;
   ControllerTrace& trace = output.trace;
   trace.leg_state = legs_.state_number();
-  trace.velocity_desired = command_.desired_velocity(e.position, gains.max_speed);
-  const double v = e.velocity[0], v_des = trace.velocity_desired[0];
+  const VelocityTargets targets = speed_loop_.update(command_, e);
+  trace.velocity_desired = targets.desired;
+  const double v = e.velocity[0], v_des = targets.placement[0];
   LegCommand& out = output.command.legs[active];
   if (legs_.active_in_stance()) {
     // Medium limit: the stance leg cannot shorten enough for the retracted

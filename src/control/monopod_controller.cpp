@@ -7,21 +7,22 @@
 namespace hopsim {
 
 MonopodController::MonopodController(const RobotSpec& spec, const MotionCommand& command)
-    : spec_(spec), command_(command) {}
+    : spec_(spec), command_(command), speed_loop_(spec.controller, spec.sim.step) {}
 
 ControllerOutput MonopodController::update(const Estimate& e) {
   const ControllerSpec& gains = spec_.controller;
   const LegEstimate& leg = e.legs[0];
   ControllerOutput output;
   ControllerTrace& trace = output.trace;
-  trace.velocity_desired = command_.desired_velocity(e.position, gains.max_speed);
+  const VelocityTargets targets = speed_loop_.update(command_, e);
+  trace.velocity_desired = targets.desired;
 
   // In 3D the laws run in the heading frame, where the hip axes point: the
   // monopod cannot servo yaw, and world-frame placement on a yawed body
   // feeds the yaw back until it falls (every 3D run within 200 s).
   const double yaw = spec_.dim == 3 ? e.angles.yaw : 0.0;
   const Vec2 v = rotate_about_z(e.velocity.head<2>(), -yaw);
-  const Vec2 v_des = rotate_about_z(trace.velocity_desired, -yaw);
+  const Vec2 v_des = rotate_about_z(targets.placement, -yaw);
 
   // Per hip axis: the body angle it balances, and the velocity it controls.
   // About x the reference's convention uses roll and -v_y, and so -v_y_des

@@ -19,7 +19,7 @@ namespace hopsim {
 // they do not form a vector.
 
 QuadrupedController::QuadrupedController(const RobotSpec& spec, const MotionCommand& command, const Gait& gait)
-    : spec_(spec), command_(command), gait_(gait), axis_count_(spec.dim == 3 ? 2 : 1) {
+    : spec_(spec), command_(command), speed_loop_(spec.controller, spec.sim.step), gait_(gait), axis_count_(spec.dim == 3 ? 2 : 1) {
   try {
     validate_gait(gait, spec.leg_count());
   } catch (const InputError& e) {
@@ -57,12 +57,13 @@ ControllerOutput QuadrupedController::update(const Estimate& e) {
 
   ControllerOutput output;
   output.trace.leg_state = machine_.state_number();
-  output.trace.velocity_desired = command_.desired_velocity(e.position, spec_.controller.max_speed);
+  const VelocityTargets targets = speed_loop_.update(command_, e);
+  output.trace.velocity_desired = targets.desired;
   // Laws run in the heading frame: the feet go where the body faces.
   Frame f;
   const double yaw = spec_.dim == 3 ? e.angles.yaw : 0.0;
   f.velocity = rotate_about_z(e.velocity.head<2>(), -yaw);
-  f.velocity_desired = rotate_about_z(output.trace.velocity_desired, -yaw);
+  f.velocity_desired = rotate_about_z(targets.placement, -yaw);
   f.max_angle = spec_.leg.angle_limit_deg * std::numbers::pi / 180;
   if (machine_.active_in_stance())
     stand(e, f, active, output);

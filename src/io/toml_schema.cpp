@@ -67,6 +67,7 @@ const char* to_string(ValueType type) {
     case ValueType::Number: return "number";
     case ValueType::Integer: return "integer";
     case ValueType::String: return "string";
+    case ValueType::Boolean: return "boolean";
     case ValueType::Vector: return "vector";
     case ValueType::VectorList: return "vector list";
     case ValueType::Section: return "section";
@@ -128,6 +129,7 @@ std::string KeyRule::describe_allowed(bool unit_too) const {
     case ValueType::Number: return each;
     case ValueType::Integer: return choices.empty() ? "an integer " + each : join(choices, " or ");
     case ValueType::String: return choices.empty() ? "a string" : "one of " + join(choices, ", ", "\"");
+    case ValueType::Boolean: return "true or false";
     case ValueType::Vector: return std::to_string(size) + " numbers, each " + each;
     case ValueType::VectorList: return "arrays of " + std::to_string(size) + " numbers, each " + each;
     case ValueType::Section: return "a section";
@@ -238,6 +240,12 @@ long long read_integer(const toml::node& node, const KeyRule& rule, const ValueO
                               std::to_string(v));
   }
   return v;
+}
+
+bool read_boolean(const toml::node& node, const KeyRule& rule, const ValueOrigin& origin) {
+  const auto* flag = node.as_boolean();
+  if (!flag) origin.fail(rule.key, "must be true or false, got " + type_name(node));
+  return flag->get();
 }
 
 std::string read_string(const toml::node& node, const KeyRule& rule, const ValueOrigin& origin) {

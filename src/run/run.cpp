@@ -36,10 +36,16 @@ RunOutcome run_simulation(const RobotSpec& spec, const RunRequest& request, Step
   const long total_steps = std::lround(request.duration_s / spec.sim.step);
   RunOutcome outcome;
   const auto start = std::chrono::steady_clock::now();
+  size_t commands_applied = 0;
   while (sim.steps() < total_steps) {
     if (stop && *stop) {
       outcome.interrupted = true;
       break;
+    }
+    const size_t started = commands_started(request.schedule, sim.steps(), spec.sim.step);
+    if (started > commands_applied) {
+      commands_applied = started;
+      sim.set_command(request.schedule[started - 1].command);
     }
     if (!sim.step(&observers)) break;
   }

@@ -11,6 +11,7 @@
 #include <variant>
 
 #include "hopsim/core/errors.hpp"
+#include "hopsim/io/input_file.hpp"
 #include "hopsim/io/number_format.hpp"
 #include "hopsim/io/toml_schema.hpp"
 
@@ -27,10 +28,11 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 using NumberField = double* (*)(RobotSpec&);
 using IntField = int* (*)(RobotSpec&);
+using BoolField = bool* (*)(RobotSpec&);
 using Vec3Field = Vec3* (*)(RobotSpec&);
 using StringField = std::string* (*)(RobotSpec&);
 using HipsField = std::vector<Vec2>* (*)(RobotSpec&);
-using Field = std::variant<NumberField, IntField, Vec3Field, StringField, HipsField>;
+using Field = std::variant<NumberField, IntField, BoolField, Vec3Field, StringField, HipsField>;
 
 // A schema row and where its value goes in a RobotSpec.
 struct RobotKey {
@@ -127,6 +129,16 @@ const std::vector<RobotKey>& robot_schema() {
        HOPSIM_FIELD(double, controller.yaw_kd)},
       {{"controller.pitch_torque_limit", Number, "N m", "stance attitude torque about y saturates here (inf: none)",
         {0, kInf, true, false, true}, {0, 1e5, false, false, true}}, kVirtualLegs, HOPSIM_FIELD(double, controller.pitch_torque_limit)},
+      {{"controller.track", Boolean, "", "tracking mode: a speed loop makes the achieved speed the command (--track)"},
+       kAll, HOPSIM_FIELD(bool, controller.track)},
+      {{"controller.track_ki", Number, "1/s", "tracking mode: integral gain on the speed error", non_negative(),
+        closed(0, 100)}, kAll, HOPSIM_FIELD(double, controller.track_ki)},
+      {{"controller.track_integral_limit", Number, "m/s", "tracking mode: bound of the speed loop's integral, per axis",
+        non_negative(), closed(0, 10)}, kAll, HOPSIM_FIELD(double, controller.track_integral_limit)},
+      {{"controller.track_max_speed", Number, "m/s", "tracking mode: limit of the speed command", non_negative(),
+        closed(0, 10)}, kAll, HOPSIM_FIELD(double, controller.track_max_speed)},
+      {{"controller.track_acceleration", Number, "m/s^2", "tracking mode: rate at which the followed command moves to a new one",
+        positive(), closed(1e-3, 100)}, kAll, HOPSIM_FIELD(double, controller.track_acceleration)},
       {{"estimator.velocity_cutoff_hz", Number, "Hz",
         "corner of the differentiating velocity filter; below 1/(2 sim.step)", positive(), kCutoff}, kAll,
        HOPSIM_FIELD(double, estimator.velocity_cutoff_hz)},
@@ -191,6 +203,8 @@ void assign(RobotSpec& spec, const RobotKey& row, const toml::node& node, const 
           *field(spec) = read_number(node, rule, origin);
         } else if constexpr (std::is_same_v<F, IntField>) {
           *field(spec) = static_cast<int>(read_integer(node, rule, origin));
+        } else if constexpr (std::is_same_v<F, BoolField>) {
+          *field(spec) = read_boolean(node, rule, origin);
         } else if constexpr (std::is_same_v<F, Vec3Field>) {
           *field(spec) = to_vec3(read_vector(node, rule, origin));
         } else if constexpr (std::is_same_v<F, StringField>) {
@@ -377,14 +391,7 @@ RobotSpec parse_robot_spec(const std::string& toml_text, const std::string& sour
 
 RobotSpec load_robot_spec(const std::string& path, RobotKinds kinds, const std::vector<Override>& overrides,
                           const std::string& gait) {
-  std::error_code error;
-  if (std::filesystem::is_directory(path, error)) throw InputError(path + ": is a directory, not a robot file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open robot file (" + std::string(std::strerror(errno)) + ")");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(path + ": cannot read robot file");
-  return parse_robot_spec(text.str(), path, kinds, overrides, gait);
+  return parse_robot_spec(read_input_file(path, "robot file"), path, kinds, overrides, gait);
 }
 
 }  // namespace hopsim

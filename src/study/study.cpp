@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "hopsim/io/data_paths.hpp"
+#include "hopsim/io/input_file.hpp"
 #include "hopsim/io/number_format.hpp"
 #include "hopsim/core/errors.hpp"
 #include "hopsim/io/toml_schema.hpp"
@@ -163,15 +164,6 @@ std::vector<std::string> axis_values(const std::string& key, const toml::node& n
   return values;
 }
 
-std::string read_text(const std::string& path, const char* what) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open " + what + " (" + std::string(std::strerror(errno)) + ")");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(path + ": cannot read " + what);
-  return text.str();
-}
-
 // The value of a dotted key in a robot file, as TOML text.
 // The value a run uses when no case sets it: the gait's section wins.
 std::string robot_file_value(const toml::table& robot, const std::string& key, const std::string& gait) {
@@ -218,7 +210,7 @@ void read_settings(const toml::table& root, const std::string& base_directory, c
   study.robot_path = robot.empty() ? robot_file_path(default_robot_file(robot_entry, study.dim))
                                    : (fs::path(base_directory) / robot).lexically_normal().string();
   try {
-    study.robot_text = read_text(study.robot_path, "robot file");
+    study.robot_text = read_input_file(study.robot_path, "robot file");
   } catch (const InputError& e) {
     errors.fail("study.robot", e.what());
   }
@@ -415,7 +407,7 @@ Study load_study(const std::string& path) {
     fs::path shipped = fs::path(data_directory()) / "robots" / "studies" / path;
     if (fs::exists(shipped, error)) resolved = shipped.string();
   }
-  const std::string text = read_text(resolved, "study file");
+  const std::string text = read_input_file(resolved, "study file");
   return parse_study(text, resolved, fs::path(resolved).parent_path().string());
 }
 

@@ -35,14 +35,21 @@ TEST_F(BadInput, EveryRobotProgramRejectsBadOptions) {
     expect_rejected("--set nosuch.key=1", "unknown key", program);
     expect_rejected("--robot /nonexistent.toml", "/nonexistent.toml: cannot open robot file", program);
     expect_rejected("--robot /", "/: is a directory", program);
+    expect_rejected("--set controller.track=1", "controller.track: must be true or false", program);
+    expect_rejected("--commands /nonexistent.toml", "/nonexistent.toml: cannot open command file", program);
+    std::ofstream(dir_ / "cmds.toml") << "[[command]]\nat_s = 2\nspeed = 99\n";
+    expect_rejected("--commands cmds.toml", "cmds.toml: command[1].speed: must be within", program);
+    std::ofstream(dir_ / "cmds.toml") << "[[command]]\nat_s = 2\n";
+    expect_rejected("--commands cmds.toml", "cmds.toml: command[1]: give speed or velocity", program);
+    fs::remove(dir_ / "cmds.toml");
   }
   expect_rejected("--gait gallop", "--gait", "quadruped");
   expect_rejected("--dim 2 --gait pace", "same as --gait trot", "quadruped");
   expect_rejected("--dim 3", "--dim", "biped");
   // A robot file's gait sections are checked whichever gait runs.
   std::ofstream(dir_ / "gaits.toml") << slurp(test::robot_path("quadruped3d.toml"))
-                                     << "\n[gait.bound.controller]\nk1 = -1.0\n";
-  expect_rejected("--robot gaits.toml --gait trot", "gaits.toml: gait.bound: controller.k1: must be >= 0, got -1",
+                                     << "\n[gait.bound.leg]\nmass = -1.0\n";
+  expect_rejected("--robot gaits.toml --gait trot", "gaits.toml: gait.bound: leg.mass: must be > 0, got -1",
                   "quadruped");
   fs::remove(dir_ / "gaits.toml");
   EXPECT_EQ(files(), std::vector<std::string>{});

@@ -20,7 +20,7 @@ TEST_F(MonopodCli, RunsOnItsDefaultsFromAnyDirectory) {
 TEST_F(MonopodCli, HelpListsTheOptions) {
   Result r = run("--help");
   EXPECT_EQ(r.exit_code, 0);
-  for (const char* option : {"--dim", "--robot", "--duration", "--speed", "--velocity", "--set", "--csv",
+  for (const char* option : {"--dim", "--robot", "--duration", "--speed", "--velocity", "--track", "--set", "--csv",
                              "--summary-json", "--perturb-seed", "Exit codes"})
     EXPECT_NE(r.out.find(option), std::string::npos) << option;
 }
@@ -42,6 +42,26 @@ TEST_F(MonopodCli, RejectsBadOptionsBeforeWritingAnything) {
   expect_rejected("--set estimator.contact_cutoff_hz=100", "Nyquist");
   expect_rejected("--robot missing.toml", "missing.toml: cannot open robot file");
   expect_rejected("--perturb-amplitude -1", "--perturb-amplitude");
+  expect_rejected("--track --speed 1.5", "--speed 1.5: must be within [-1, 1] m/s (controller.track_max_speed of");
+  expect_rejected("--set controller.track=1", "controller.track: must be true or false, got an integer");
+}
+
+TEST_F(MonopodCli, TrackReachesTheCommandedSpeed) {
+  // 30 s at 0.6 m/s, the second half's mean: the thesis's laws run 0.31
+  // (README, Driving), tracking mode within 0.01 of the command.
+  Result thesis = run("--speed 0.6 --duration 30");
+  Result tracked = run("--speed 0.6 --duration 30 --track");
+  ASSERT_EQ(thesis.exit_code, 0) << thesis.err;
+  ASSERT_EQ(tracked.exit_code, 0) << tracked.err;
+  const auto speed_x = [](const std::string& out) {
+    const size_t at = out.find("speed x ");
+    return at == std::string::npos ? -1.0 : std::stod(out.substr(at + 8));
+  };
+  EXPECT_LT(speed_x(thesis.out), 0.4) << thesis.out;
+  EXPECT_NEAR(speed_x(tracked.out), 0.6, 0.01) << tracked.out;
+  ASSERT_EQ(run("--speed 0.6 --duration 5 --track --csv flag.csv").exit_code, 0);
+  ASSERT_EQ(run("--speed 0.6 --duration 5 --set controller.track=true --csv key.csv").exit_code, 0);
+  EXPECT_EQ(slurp(dir_ / "flag.csv"), slurp(dir_ / "key.csv")) << "--track is controller.track";
 }
 
 TEST_F(MonopodCli, BrokenRobotFileNamesFileAndLine) {

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "hopsim/control/controller.hpp"
+#include "hopsim/control/speed_loop.hpp"
 #include "hopsim/control/leg_state_machine.hpp"
 
 namespace hopsim {
@@ -14,12 +15,14 @@ class BipedController final : public Controller {
  public:
   BipedController(const RobotSpec& spec, const MotionCommand& command);
   ControllerOutput update(const Estimate& estimate) override;
+  void set_command(const MotionCommand& command) override { command_ = command; }
   // stance_count_leg1, stance_count_leg2: stances of each leg, from the state machine.
   SummaryCounts summary_counts() const override;
 
  private:
   const RobotSpec& spec_;
   MotionCommand command_;
+  SpeedLoop speed_loop_;
   LegStateMachine legs_;
 };
 

@@ -39,6 +39,8 @@ class Controller {
  public:
   virtual ~Controller() = default;
   virtual ControllerOutput update(const Estimate& estimate) = 0;
+  // A new command from the next update on (a command schedule's entry).
+  virtual void set_command(const MotionCommand& command) = 0;
   virtual SummaryCounts summary_counts() const { return {}; }
 };
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "hopsim/control/controller.hpp"
+#include "hopsim/control/speed_loop.hpp"
 
 namespace hopsim {
 
@@ -11,10 +12,12 @@ class MonopodController final : public Controller {
  public:
   MonopodController(const RobotSpec& spec, const MotionCommand& command);
   ControllerOutput update(const Estimate& estimate) override;
+  void set_command(const MotionCommand& command) override { command_ = command; }
 
  private:
   const RobotSpec& spec_;
   MotionCommand command_;
+  SpeedLoop speed_loop_;
 };
 
 }  // namespace hopsim

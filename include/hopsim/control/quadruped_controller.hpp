@@ -15,6 +15,7 @@
 
 #include "hopsim/control/controller.hpp"
 #include "hopsim/control/leg_state_machine.hpp"
+#include "hopsim/control/speed_loop.hpp"
 #include "hopsim/spec/gait.hpp"
 
 namespace hopsim {
@@ -29,6 +30,7 @@ class QuadrupedController final : public Controller {
   // The estimate must track the gait's groups as its virtual legs
   // (virtual_leg_groups); throws std::invalid_argument when it does not.
   ControllerOutput update(const Estimate& estimate) override;
+  void set_command(const MotionCommand& command) override { command_ = command; }
   // stance_count_pair1, stance_count_pair2: stances of each virtual leg (of
   // the gait's groups 0 and 1; named for the pairs of the thesis's gaits).
   SummaryCounts summary_counts() const override;
@@ -58,6 +60,7 @@ class QuadrupedController final : public Controller {
 
   const RobotSpec& spec_;
   MotionCommand command_;
+  SpeedLoop speed_loop_;
   Gait gait_;
   int axis_count_;  // 1 in 2D (about y only), 2 in 3D
   LegStateMachine machine_;

@@ -18,6 +18,7 @@ enum class ValueType {
   Number,      // a float or an integer
   Integer,     // an integer
   String,      // a non-empty string
+  Boolean,     // true or false
   Vector,      // an array of KeyRule::size numbers
   VectorList,  // a non-empty array of such arrays
   Section,     // a table (or array of tables) whose keys another schema checks
@@ -108,6 +109,7 @@ const toml::node& required(const toml::table& table, const KeyRule& rule, const 
 // Typed reads of a node that holds rule.key's value; each fails through origin.
 double read_number(const toml::node& node, const KeyRule& rule, const ValueOrigin& origin);
 long long read_integer(const toml::node& node, const KeyRule& rule, const ValueOrigin& origin);
+bool read_boolean(const toml::node& node, const KeyRule& rule, const ValueOrigin& origin);
 std::string read_string(const toml::node& node, const KeyRule& rule, const ValueOrigin& origin);
 std::vector<double> read_vector(const toml::node& node, const KeyRule& rule, const ValueOrigin& origin);
 std::vector<std::vector<double>> read_vector_list(const toml::node& node, const KeyRule& rule,

@@ -6,13 +6,15 @@
 #include <cstdint>
 #include <string>
 
+#include "hopsim/run/command_schedule.hpp"
 #include "hopsim/run/simulation.hpp"
 #include "hopsim/run/summary.hpp"
 
 namespace hopsim {
 
 struct RunRequest {
-  MotionCommand command;
+  MotionCommand command;    // from the start
+  CommandSchedule schedule;  // timed commands that replace it (may be empty)
   InitialConditions initial;
   std::string gait;         // quadruped only; empty otherwise
   double duration_s = 10;   // planned; statistics cover its second half

@@ -38,6 +38,8 @@ class Simulation {
   // to t + step. Returns false (and integrates nothing) once the robot has fallen.
   // An error inside ODE ends the run as a fall whose reason is ODE's message.
   bool step(StepObserver* observer = nullptr);
+  // The controller follows this command from the next step on.
+  void set_command(const MotionCommand& command) { controller_->set_command(command); }
 
   double time() const { return static_cast<double>(steps_) * spec_.sim.step; }  // s
   long steps() const { return steps_; }

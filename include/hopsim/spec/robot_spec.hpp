@@ -55,6 +55,15 @@ struct ControllerSpec {
   double yaw_kp = 0;         // N m/rad, quadruped: stance yaw servo stiffness
   double yaw_kd = 0;         // N m s/rad, quadruped: stance yaw servo damping
   double pitch_torque_limit = 0;  // N m, quadruped: stance attitude torque about y saturates here (inf: none)
+  // Tracking mode (off in the thesis): a speed loop around the laws above.
+  bool track = false;              // on: --track
+  double track_ki = 0;             // 1/s, integral gain on the speed error
+  double track_integral_limit = 0; // m/s, bound of the integral, per axis
+  double track_max_speed = 0;      // m/s, |v_des| limit in tracking mode
+  double track_acceleration = 0;   // m/s^2, how fast the followed command moves to a new one
+
+  // The command limit in force: max_speed, or track_max_speed when tracking.
+  double speed_limit() const { return track ? track_max_speed : max_speed; }
 };
 
 struct EstimatorSpec {

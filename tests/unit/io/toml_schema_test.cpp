@@ -128,6 +128,19 @@ TEST(ReadString, ChoicesAndEmptiness) {
   EXPECT_EQ(read_string(*node_at(t, "d"), kind, origin), "biped");
 }
 
+TEST(ReadBoolean, OnlyTrueOrFalse) {
+  const ValueOrigin origin("t.toml");
+  const KeyRule track{"controller.track", Boolean, "", ""};
+  const toml::table t = parse("a = true\nb = false\nc = 1\nd = \"true\"");
+  EXPECT_TRUE(read_boolean(*node_at(t, "a"), track, origin));
+  EXPECT_FALSE(read_boolean(*node_at(t, "b"), track, origin));
+  EXPECT_EQ(error_of([&] { read_boolean(*node_at(t, "c"), track, origin); }),
+            "t.toml: controller.track: must be true or false, got an integer");
+  EXPECT_EQ(error_of([&] { read_boolean(*node_at(t, "d"), track, origin); }),
+            "t.toml: controller.track: must be true or false, got a string");
+  EXPECT_EQ(track.describe_allowed(), "true or false");
+}
+
 TEST(ReadVector, SizeAndEachElement) {
   const ValueOrigin origin("t.toml");
   const KeyRule size{"body.size", Vector, "m", "", positive(), closed(1e-3, 10), {}, 3};

@@ -175,8 +175,8 @@ TEST(GaitSections, BadSectionsAreNamedWithTheirGait) {
   EXPECT_EQ(error_of(with("[gait.trot.controller]\nbogus = 1.0")).rfind("robot.toml: gait.trot.controller.bogus: unknown key", 0), 0u);
   EXPECT_NE(error_of(with("[gait.trot.robot]\nname = \"x\"")).find("robot.* cannot vary by gait"), std::string::npos);
   // A bad value names the gait even when another gait runs.
-  EXPECT_EQ(error_of(with("[gait.bound.controller]\nk1 = -1.0"), {}, "trot"),
-            "robot.toml: gait.bound: controller.k1: must be >= 0, got -1");
+  EXPECT_EQ(error_of(with("[gait.bound.leg]\nmass = -1.0"), {}, "trot"),
+            "robot.toml: gait.bound: leg.mass: must be > 0, got -1");
   EXPECT_EQ(error_of(with("[gait.pace]\nk1 = 1.0")).rfind("robot.toml: gait.pace.k1: unknown key", 0), 0u);
   EXPECT_EQ(error_of(shipped_text("monopod2d.toml") + "\n[gait.trot.controller]\nk1 = 1.0\n"),
             "robot.toml: gait: only a quadruped's file has gait sections ([gait.<name>.<section>])");

@@ -1,0 +1,46 @@
+// Tracking mode's speed loop (issue 12). The thesis's foot placement
+// (eq. 2.1) settles where the robot's own dynamics put it (the 3D monopod
+// told 1.0 m/s runs 0.52): the neutral point Tg*v/2 is not where a foot
+// neither speeds the body up nor slows it, and k6 alone cannot close the gap
+// (k6 = 0.2 reaches 0.75 of the command at 0.3 m/s and falls at 1.0). An
+// integral of the speed error moves the velocity the placement aims at until
+// the achieved mean speed is the command:
+//   v_ref = v_des + I,  dI/dt = ki (v_des - v),  each axis of I within +-limit.
+// World frame, so a monopod that yaws keeps what it learnt. The command it
+// follows moves toward the requested one at a bounded acceleration: told
+// 2 m/s from rest, every robot falls within a second without it.
+#pragma once
+
+#include "hopsim/control/controller.hpp"
+
+namespace hopsim {
+
+// One step of the integral: the new integral, each axis clamped to +-limit.
+Vec2 speed_error_integral(const Vec2& integral, const Vec2& velocity_desired, const Vec2& velocity, double ki,
+                          double step, double limit);
+
+// The velocity moved from `from` toward `to` by at most max_change (m/s).
+Vec2 ramp_toward(const Vec2& from, const Vec2& to, double max_change);
+
+// The velocities one controller step aims at.
+struct VelocityTargets {
+  Vec2 desired = Vec2::Zero();    // m/s, v_des: the command within the speed limit (tracking: ramped)
+  Vec2 placement = Vec2::Zero();  // m/s, what foot placement aims at: v_des, or v_des + I when tracking
+};
+
+// A run's speed loop: the integral between steps. In thesis mode
+// (controller.track false) placement is exactly the command.
+class SpeedLoop {
+ public:
+  SpeedLoop(const ControllerSpec& gains, double step) : gains_(gains), step_(step) {}
+  VelocityTargets update(const MotionCommand& command, const Estimate& estimate);
+  const Vec2& integral() const { return integral_; }
+
+ private:
+  const ControllerSpec& gains_;
+  double step_;
+  Vec2 integral_ = Vec2::Zero();
+  Vec2 ramped_ = Vec2::Zero();  // m/s, the command as it ramps (tracking mode)
+};
+
+}  // namespace hopsim

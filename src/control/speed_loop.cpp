@@ -1,0 +1,32 @@
+#include "hopsim/control/speed_loop.hpp"
+
+#include <algorithm>
+
+namespace hopsim {
+
+Vec2 speed_error_integral(const Vec2& integral, const Vec2& velocity_desired, const Vec2& velocity, double ki,
+                          double step, double limit) {
+  const Vec2 next = integral + ki * step * (velocity_desired - velocity);
+  return {std::clamp(next.x(), -limit, limit), std::clamp(next.y(), -limit, limit)};
+}
+
+Vec2 ramp_toward(const Vec2& from, const Vec2& to, double max_change) {
+  const Vec2 change = to - from;
+  const double length = change.norm();
+  return length <= max_change ? to : Vec2(from + change * (max_change / length));
+}
+
+VelocityTargets SpeedLoop::update(const MotionCommand& command, const Estimate& estimate) {
+  VelocityTargets targets;
+  targets.desired = command.desired_velocity(estimate.position, gains_.speed_limit());
+  targets.placement = targets.desired;
+  if (!gains_.track) return targets;
+  ramped_ = ramp_toward(ramped_, targets.desired, gains_.track_acceleration * step_);
+  integral_ = speed_error_integral(integral_, ramped_, estimate.velocity.head<2>(), gains_.track_ki, step_,
+                                   gains_.track_integral_limit);
+  targets.desired = ramped_;
+  targets.placement = ramped_ + integral_;
+  return targets;
+}
+
+}  // namespace hopsim

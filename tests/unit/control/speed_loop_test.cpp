@@ -1,0 +1,92 @@
+#include "hopsim/control/speed_loop.hpp"
+
+#include <gtest/gtest.h>
+
+namespace hopsim {
+namespace {
+
+constexpr double kStep = 0.005;  // s
+
+ControllerSpec tracking_gains() {
+  ControllerSpec gains;
+  gains.max_speed = 1.2;
+  gains.track = true;
+  gains.track_ki = 2.0;
+  gains.track_integral_limit = 1.5;
+  gains.track_max_speed = 2.0;
+  gains.track_acceleration = 1.0;
+  return gains;
+}
+
+Estimate moving_at(const Vec2& velocity) {
+  Estimate e;
+  e.velocity = {velocity.x(), velocity.y(), 0.3};
+  return e;
+}
+
+MotionCommand velocity_command(const Vec2& velocity) {
+  MotionCommand command;
+  command.velocity = velocity;
+  return command;
+}
+
+TEST(SpeedErrorIntegral, AddsTheGainTimesTheErrorOverOneStep) {
+  const Vec2 next = speed_error_integral({0.1, -0.2}, {1.0, 0.0}, {0.6, 0.1}, 2.0, kStep, 1.0);
+  EXPECT_DOUBLE_EQ(next.x(), 0.1 + 2.0 * kStep * 0.4);
+  EXPECT_DOUBLE_EQ(next.y(), -0.2 - 2.0 * kStep * 0.1);
+}
+
+TEST(SpeedErrorIntegral, EachAxisStopsAtTheLimit) {
+  const Vec2 next = speed_error_integral({0.49, -0.49}, {2.0, -2.0}, {0.0, 0.0}, 10.0, kStep, 0.5);
+  EXPECT_EQ(next, Vec2(0.5, -0.5));
+}
+
+TEST(RampToward, MovesAlongTheStraightLineByAtMostTheChange) {
+  const Vec2 moved = ramp_toward({0, 0}, {3, 4}, 0.5);
+  EXPECT_NEAR(moved.x(), 0.3, 1e-15);
+  EXPECT_NEAR(moved.y(), 0.4, 1e-15);
+  EXPECT_EQ(ramp_toward({1, 1}, {1.2, 1.0}, 0.5), Vec2(1.2, 1.0)) << "a near target is reached exactly";
+  EXPECT_EQ(ramp_toward({1, 1}, {1, 1}, 0.5), Vec2(1, 1)) << "no change, no division by zero";
+}
+
+TEST(SpeedLoop, InThesisModePlacementAimsAtTheCommandItself) {
+  ControllerSpec gains = tracking_gains();
+  gains.track = false;
+  SpeedLoop loop(gains, kStep);
+  for (int i = 0; i < 100; ++i) {
+    const VelocityTargets t = loop.update(velocity_command({3.0, 0.4}), moving_at({0.1, 0.0}));
+    EXPECT_EQ(t.desired, Vec2(1.2, 0.4)) << "limited by controller.max_speed, not ramped";
+    EXPECT_EQ(t.placement, t.desired);
+  }
+  EXPECT_EQ(loop.integral(), Vec2::Zero()) << "a speed error is not integrated";
+}
+
+TEST(SpeedLoop, TrackingRampsTheCommandAndIntegratesTheError) {
+  const ControllerSpec gains = tracking_gains();
+  SpeedLoop loop(gains, kStep);
+  const MotionCommand command = velocity_command({3.0, 0.0});  // above track_max_speed
+  VelocityTargets t;
+  for (int i = 1; i <= 200; ++i) {
+    t = loop.update(command, moving_at({0.0, 0.0}));
+    ASSERT_NEAR(t.desired.x(), gains.track_acceleration * kStep * i, 1e-12) << "step " << i;
+  }
+  // After 1 s at rest: the ramp reached 1.0 m/s, the integral the area under its error.
+  EXPECT_NEAR(t.desired.x(), 1.0, 1e-12);
+  EXPECT_NEAR(loop.integral().x(), gains.track_ki * kStep * kStep * 200 * 201 / 2, 1e-12);
+  EXPECT_EQ(t.placement, t.desired + loop.integral());
+  for (int i = 0; i < 400; ++i) t = loop.update(command, moving_at({0.0, 0.0}));
+  EXPECT_EQ(t.desired.x(), gains.track_max_speed) << "the ramp stops at track_max_speed";
+  EXPECT_EQ(loop.integral().x(), gains.track_integral_limit);
+}
+
+TEST(SpeedLoop, AtTheCommandedSpeedTheIntegralHolds) {
+  SpeedLoop loop(tracking_gains(), kStep);
+  const MotionCommand command = velocity_command({0.02, 0.0});  // the ramp reaches it in 4 steps
+  for (int i = 0; i < 4; ++i) loop.update(command, moving_at({0.0, 0.0}));
+  const Vec2 held = loop.integral();
+  for (int i = 0; i < 50; ++i) loop.update(command, moving_at({0.02, 0.0}));
+  EXPECT_EQ(loop.integral(), held);
+}
+
+}  // namespace
+}  // namespace hopsim

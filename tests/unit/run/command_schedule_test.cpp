@@ -1,0 +1,86 @@
+// Command schedules: what a [[command]] list means, and the one line each
+// mistake gets (file, entry, key, what is allowed).
+#include "hopsim/run/command_schedule.hpp"
+
+#include <gtest/gtest.h>
+
+#include "hopsim/core/errors.hpp"
+#include "hopsim/run/run.hpp"
+#include "test_support.hpp"
+
+namespace hopsim {
+namespace {
+
+std::string error_of(const std::string& text, const RobotSpec& spec) {
+  try {
+    parse_command_schedule(text, "cmds.toml", spec);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(CommandSchedule, EntriesInTimeOrderWithSpeedOrVelocity) {
+  const RobotSpec spec = test::shipped_robot("monopod3d.toml");
+  const CommandSchedule s = parse_command_schedule(
+      "[[command]]\nat_s = 0\nspeed = 0.5\n[[command]]\nat_s = 8\nvelocity = [0.3, -0.2]\n", "cmds.toml", spec);
+  ASSERT_EQ(s.size(), 2u);
+  EXPECT_EQ(s[0].at_s, 0);
+  EXPECT_EQ(s[0].command.velocity, Vec2(0.5, 0));
+  EXPECT_EQ(s[1].at_s, 8);
+  EXPECT_EQ(s[1].command.velocity, Vec2(0.3, -0.2));
+  EXPECT_EQ(s[1].command.mode, MotionCommand::Mode::Velocity);
+}
+
+TEST(CommandSchedule, MistakesNameTheFileTheEntryAndTheKey) {
+  const RobotSpec planar = test::shipped_robot("monopod2d.toml");
+  EXPECT_EQ(error_of("", planar),
+            "cmds.toml: command: expected [[command]] tables, each with at_s and one of speed, velocity");
+  EXPECT_EQ(error_of("[[command]]\nspeed = 0.5\n", planar), "cmds.toml: command[1].at_s: missing (expected [0, 1e+06] s)");
+  EXPECT_EQ(error_of("[[command]]\nat_s = 1\n", planar), "cmds.toml: command[1]: give speed or velocity besides at_s");
+  EXPECT_EQ(error_of("[[command]]\nat_s = 0\nspeed = 0.5\n[[command]]\nat_s = 0\nspeed = 0.2\n", planar),
+            "cmds.toml: command[2].at_s: must be later than command[1].at_s (0 s), got 0");
+  EXPECT_EQ(error_of("[[command]]\nat_s = 0\nspeed = 1.5\n", planar),
+            "cmds.toml: command[1].speed: must be within [-1.2, 1.2] m/s (controller.max_speed of " + planar.source +
+                "), got 1.5");
+  EXPECT_EQ(error_of("[[command]]\nat_s = 0\nvelocity = [0.1, 0.1]\n", planar),
+            "cmds.toml: command[1].velocity: only for 3D robots (use speed in 2D)");
+  EXPECT_EQ(error_of("[[command]]\nat_s = 0\nspeed = 0.1\nvelocity = [0.1, 0.1]\n", planar),
+            "cmds.toml: command[1]: give either speed or velocity, not both");
+  EXPECT_EQ(error_of("[[command]]\nat_s = -1\nspeed = 0.1\n", planar).rfind("cmds.toml: command[1].at_s: must be >= 0", 0),
+            0u);
+  EXPECT_EQ(error_of("[[command]]\nat_s = 0\nsped = 0.1\n", planar).rfind("cmds.toml: sped: unknown key in command[1]", 0),
+            0u);
+  EXPECT_EQ(error_of("speed = 1\n", planar).rfind("cmds.toml: speed: unknown key", 0), 0u);
+  EXPECT_EQ(error_of("[[command]\n", planar).rfind("cmds.toml:1:", 0), 0u) << "syntax errors name the line";
+  // In tracking mode the limit is track_max_speed, and the message says so.
+  const RobotSpec tracking = test::shipped_robot("monopod2d.toml", {{"controller.track", "true"}});
+  EXPECT_NE(error_of("[[command]]\nat_s = 0\nspeed = 1.2\n", tracking).find("controller.track_max_speed"),
+            std::string::npos);
+}
+
+TEST(CommandsStarted, AnEntryStartsAtTheStepThatReachesItsTime) {
+  const CommandSchedule s = {{1.0, {}}, {8.0, {}}};
+  EXPECT_EQ(commands_started(s, 0, 0.005), 0u);
+  EXPECT_EQ(commands_started(s, 199, 0.005), 0u);
+  EXPECT_EQ(commands_started(s, 200, 0.005), 1u);
+  EXPECT_EQ(commands_started(s, 1599, 0.005), 1u);
+  EXPECT_EQ(commands_started(s, 1600, 0.005), 2u);
+  EXPECT_EQ(commands_started({}, 100, 0.005), 0u);
+}
+
+TEST(CommandSchedule, ARunFollowsItsEntries) {
+  // The monopod in tracking mode, told 0.6 m/s from 10 s on: it runs the
+  // schedule's speed over the second half, not the 0 it started with.
+  const RobotSpec spec = test::shipped_robot("monopod2d.toml", {{"controller.track", "true"}});
+  RunRequest request;
+  request.duration_s = 30;
+  request.command = test::forward(0);
+  request.schedule = parse_command_schedule("[[command]]\nat_s = 10\nspeed = 0.6\n", "cmds.toml", spec);
+  const Summary s = run_simulation(spec, request).summary;
+  EXPECT_FALSE(s.number("fell") > 0);
+  EXPECT_NEAR(s.number("speed_x_mean_mps"), 0.6, 0.03);
+}
+
+}  // namespace
+}  // namespace hopsim
