@@ -5,6 +5,7 @@
 #include "command_line.hpp"
 #include "listings.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -12,6 +13,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <numbers>
 #include <optional>
 #include <sstream>
 #include <tuple>
@@ -44,6 +46,7 @@ struct Options {
   double duration = 10;
   std::optional<double> speed;
   bool track = false;
+  std::optional<double> heading_deg, turn_rate_deg_s;
   std::string commands_path;
   std::vector<double> velocity;
   std::vector<double> target;
@@ -121,6 +124,17 @@ MotionCommand motion_command(const Options& o, const RobotSpec& spec) {
       throw InputError(std::string(option) + " " + show(v) + ": must be within [-" + show(v_max) + ", " + show(v_max) +
                        "] m/s (" + limit_key + " of " + spec.source + ")");
   };
+  for (const auto& [option, value, limit] : {std::tuple{"--heading", o.heading_deg, 360.0},
+                                             std::tuple{"--turn-rate", o.turn_rate_deg_s, 90.0}}) {
+    if (!value) continue;
+    if (spec.dim != 3) throw InputError(std::string(option) + ": only for 3D robots");
+    if (!o.target.empty()) throw InputError(std::string(option) + ": not with --target (a target sets the direction)");
+    if (!std::isfinite(*value) || std::abs(*value) > limit)
+      throw InputError(std::string(option) + " " + show(*value) + ": must be within [-" + show(limit) + ", " +
+                       show(limit) + "] " + (limit == 360.0 ? "deg" : "deg/s"));
+  }
+  command.heading = o.heading_deg.value_or(0) * std::numbers::pi / 180;
+  command.turn_rate = o.turn_rate_deg_s.value_or(0) * std::numbers::pi / 180;
   if (!o.target.empty()) {
     if (o.speed || !o.velocity.empty()) throw InputError("--target: give either --target or --speed/--velocity, not both");
     if (o.target.size() != 2 || !std::isfinite(o.target[0]) || !std::isfinite(o.target[1]))
@@ -324,6 +338,10 @@ int run_robot_program(const std::string& name, int argc, char** argv) {
   app.add_flag("--track", o.track,
                "tracking mode: a speed loop makes the achieved speed the command (sets controller.track; "
                "the speed limit becomes controller.track_max_speed)");
+  app.add_option("--heading", o.heading_deg,
+                 "3D: direction of travel in degrees from +x (the speed or velocity is given along it; "
+                 "the quadruped turns its body to it)");
+  app.add_option("--turn-rate", o.turn_rate_deg_s, "3D: the heading turns at this many degrees per second");
   app.add_option("--commands", o.commands_path,
                  "timed commands FILE.toml: [[command]] tables with at_s and speed or velocity = [vx, vy] "
                  "(the command options run until the first)");

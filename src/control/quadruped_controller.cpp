@@ -139,7 +139,9 @@ void QuadrupedController::stand(const Estimate& e, const Frame& f, const Virtual
     // the hips' offsets from the group's centre, gives the servo's moment
     // minus the yaw the shared attitude forces of an off-centre group make
     // (the feed-forward bound needs; zero for a trot pair, centred on the body).
-    const double moment = yaw_servo_moment(e.angles.yaw, e.angle_rates.z(), gains.yaw_kp, gains.yaw_kd) -
+    // The body turns to the commanded heading at its turn rate (0 and 0: the thesis's yaw hold).
+    const double moment = yaw_servo_moment(e.angles.yaw - command_.heading_at(e.time),
+                                           e.angle_rates.z() - command_.turn_rate, gains.yaw_kp, gains.yaw_kd) -
                           yaw_moment_of_hip_torques({group.hips.data(), n}, {torque.data(), n}, r);
     const std::array<AxisPair, kMaxLegs> couple = yaw_couple_hip_torques(moment, {group.hip_offsets.data(), n}, r);
     for (size_t i = 0; i < n; ++i)

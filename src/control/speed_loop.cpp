@@ -17,15 +17,19 @@ Vec2 ramp_toward(const Vec2& from, const Vec2& to, double max_change) {
 }
 
 VelocityTargets SpeedLoop::update(const MotionCommand& command, const Estimate& estimate) {
+  // Ramp and integral run in the command's frame, so a turn of the heading
+  // turns what the loop has learnt with it and is not slowed by the ramp.
+  const double heading = command.heading_at(estimate.time);
+  const Vec2 commanded = command.desired_velocity(estimate.position, gains_.speed_limit());
   VelocityTargets targets;
-  targets.desired = command.desired_velocity(estimate.position, gains_.speed_limit());
+  targets.desired = rotate_about_z(commanded, heading);
   targets.placement = targets.desired;
   if (!gains_.track) return targets;
-  ramped_ = ramp_toward(ramped_, targets.desired, gains_.track_acceleration * step_);
-  integral_ = speed_error_integral(integral_, ramped_, estimate.velocity.head<2>(), gains_.track_ki, step_,
-                                   gains_.track_integral_limit);
-  targets.desired = ramped_;
-  targets.placement = ramped_ + integral_;
+  ramped_ = ramp_toward(ramped_, commanded, gains_.track_acceleration * step_);
+  integral_ = speed_error_integral(integral_, ramped_, rotate_about_z(estimate.velocity.head<2>(), -heading),
+                                   gains_.track_ki, step_, gains_.track_integral_limit);
+  targets.desired = rotate_about_z(ramped_, heading);
+  targets.placement = rotate_about_z(ramped_ + integral_, heading);
   return targets;
 }
 

@@ -43,6 +43,10 @@ TEST_F(MonopodCli, RejectsBadOptionsBeforeWritingAnything) {
   expect_rejected("--robot missing.toml", "missing.toml: cannot open robot file");
   expect_rejected("--perturb-amplitude -1", "--perturb-amplitude");
   expect_rejected("--track --speed 1.5", "--speed 1.5: must be within [-1, 1] m/s (controller.track_max_speed of");
+  expect_rejected("--heading 90", "--heading: only for 3D robots");
+  expect_rejected("--dim 3 --heading 400", "--heading 400: must be within [-360, 360] deg");
+  expect_rejected("--dim 3 --turn-rate -91", "--turn-rate -91: must be within [-90, 90] deg/s");
+  expect_rejected("--dim 3 --target 1,1 --turn-rate 10", "--turn-rate: not with --target");
   expect_rejected("--set controller.track=1", "controller.track: must be true or false, got an integer");
 }
 

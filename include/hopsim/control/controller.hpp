@@ -20,8 +20,16 @@ struct MotionCommand {
   Mode mode = Mode::Velocity;
   Vec2 velocity = Vec2::Zero();  // m/s, (x, y), limited to the robot's max speed
   Vec2 target = Vec2::Zero();    // m, (x, y) world position
+  // 3D, velocity mode: the frame the velocity is given in turns, heading(t) =
+  // heading + turn_rate t from the world's x axis (x along the heading), and
+  // the quadruped's stance yaw servo turns the body to it. 0 and 0: the world.
+  double heading = 0;    // rad
+  double turn_rate = 0;  // rad/s
 
-  // v_des per axis (SPEC section 2).
+  double heading_at(double time) const { return heading + turn_rate * time; }
+
+  // v_des per axis (SPEC section 2), in the command's own frame (the heading's;
+  // a target's is the world's).
   Vec2 desired_velocity(const Vec3& body_position, double max_speed) const;
 };
 

@@ -6,7 +6,8 @@
 // integral of the speed error moves the velocity the placement aims at until
 // the achieved mean speed is the command:
 //   v_ref = v_des + I,  dI/dt = ki (v_des - v),  each axis of I within +-limit.
-// World frame, so a monopod that yaws keeps what it learnt. The command it
+// In the command's frame (the world's, unless it has a heading), so a monopod
+// that yaws keeps what it learnt and a turn carries it along. The command it
 // follows moves toward the requested one at a bounded acceleration: told
 // 2 m/s from rest, every robot falls within a second without it.
 #pragma once

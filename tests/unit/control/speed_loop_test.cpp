@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <numbers>
+
 namespace hopsim {
 namespace {
 
@@ -86,6 +88,33 @@ TEST(SpeedLoop, AtTheCommandedSpeedTheIntegralHolds) {
   const Vec2 held = loop.integral();
   for (int i = 0; i < 50; ++i) loop.update(command, moving_at({0.02, 0.0}));
   EXPECT_EQ(loop.integral(), held);
+}
+
+TEST(SpeedLoop, AHeadingTurnsTheCommandAndWhatTheLoopLearnt) {
+  ControllerSpec gains = tracking_gains();
+  MotionCommand command = velocity_command({0.5, 0.0});
+  command.heading = std::numbers::pi / 2;  // +y
+  gains.track = false;
+  const VelocityTargets thesis = SpeedLoop(gains, kStep).update(command, moving_at({0, 0}));
+  EXPECT_NEAR(thesis.desired.x(), 0, 1e-15);
+  EXPECT_NEAR(thesis.desired.y(), 0.5, 1e-15);
+  gains.track = true;
+  SpeedLoop loop(gains, kStep);
+  VelocityTargets t;
+  for (int i = 0; i < 200; ++i) t = loop.update(command, moving_at({0, 0.2}));  // slower than told, along +y
+  EXPECT_NEAR(t.desired.x(), 0, 1e-12);
+  EXPECT_NEAR(t.desired.y(), 0.5, 1e-12);
+  EXPECT_GT(loop.integral().x(), 0) << "the integral lives in the command's frame: x along the heading";
+  EXPECT_NEAR(t.placement.x(), 0, 1e-12);
+  EXPECT_NEAR(t.placement.y(), 0.5 + loop.integral().x(), 1e-12);
+}
+
+TEST(MotionCommand, HeadingTurnsAtItsRate) {
+  MotionCommand command;
+  command.heading = 0.5;
+  command.turn_rate = -0.1;
+  EXPECT_DOUBLE_EQ(command.heading_at(0), 0.5);
+  EXPECT_DOUBLE_EQ(command.heading_at(3), 0.2);
 }
 
 }  // namespace
