@@ -45,6 +45,7 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(Eigen3 3.4 CONFIG REQUIRED)
 find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
+find_package(X11 REQUIRED)
 
 add_subdirectory(src)
 

@@ -1,6 +1,7 @@
 # One static library per folder; each links only the layers below it:
 #   core <- io <- spec <- model, estimate, control <- run <- study
 #   core <- io <- render (knows nothing of ODE)
+#   run, render <- window (X11)
 function(hopsim_library name)
   cmake_parse_arguments(L "" "" "SOURCES;LINK" ${ARGN})
   add_library(${name} STATIC ${L_SOURCES})
@@ -18,6 +19,7 @@ add_subdirectory(estimate)
 add_subdirectory(control)
 add_subdirectory(run)
 add_subdirectory(render)
+add_subdirectory(window)
 add_subdirectory(study)
 add_subdirectory(apps)
 add_subdirectory(tools)

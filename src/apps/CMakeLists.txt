@@ -1,7 +1,7 @@
 # What every robot executable shares: options, outputs, the run loop.
 add_library(hopsim_app STATIC robot_program.cpp listings.cpp)
 target_include_directories(hopsim_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hopsim_app PUBLIC hopsim_run hopsim_render CLI11::CLI11)
+target_link_libraries(hopsim_app PUBLIC hopsim_run hopsim_render hopsim_window CLI11::CLI11)
 
 # One program per robot, named by the robot.kind of the shipped robot files
 # (each a registry row, tested): robot_main.cpp built for that row.

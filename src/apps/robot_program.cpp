@@ -27,6 +27,8 @@
 #include "hopsim/run/run.hpp"
 #include "hopsim/run/summary.hpp"
 #include "hopsim/run/telemetry.hpp"
+#include "hopsim/window/window_observer.hpp"
+#include "hopsim/window/window_session.hpp"
 
 namespace hopsim {
 
@@ -65,6 +67,11 @@ struct Options {
   std::vector<double> camera;  // X,Y,Z,H,P,R
   bool camera_fixed = false;
   std::string replay_path;
+  // The interactive window
+  bool window = false;
+  std::optional<double> realtime_factor;  // default 1
+  bool pause = false;
+  std::optional<std::string> window_frames;  // default window_frames
 };
 
 // Renders the states a run (or a log) offers as frames at the chosen rate,
@@ -170,6 +177,45 @@ FrameRecorderOptions frame_options(const Options& o, const RobotSpec& spec) {
   return f;
 }
 
+void print_window_stats(const RobotEntry& program, const WindowStats& stats) {
+  std::printf("%s: window: %ld frames in %.2f s of wall time, %.1f frames/s\n", program.kind.name.c_str(),
+              stats.frames, stats.wall_s, stats.frames_per_second());
+}
+
+// --window and the options that only it takes, checked before anything opens.
+void check_window_options(const Options& o, const FrameRecorderOptions& frames) {
+  if (!o.window) {
+    if (o.realtime_factor) throw InputError("--realtime-factor: only with --window");
+    if (o.pause) throw InputError("--pause: only with --window");
+    if (o.window_frames) throw InputError("--window-frames: only with --window");
+    return;
+  }
+  if (frames.records())
+    throw InputError("--window: give --frames/--video without --window (in the window Ctrl-W writes frames)");
+  const double factor = o.realtime_factor.value_or(1);
+  if (!std::isfinite(factor) || factor < 1.0 / 64 || factor > 64)
+    throw InputError("--realtime-factor " + show(factor) + ": must be in [1/64, 64] simulated s per wall s");
+  if (o.window_frames && o.window_frames->empty()) throw InputError("--window-frames: expected a directory");
+}
+
+WindowOptions window_options(const RobotEntry& program, const Options& o, const RobotSpec& spec,
+                             const FrameRecorderOptions& frames) {
+  WindowOptions w;
+  w.title = "HopSim " + program.kind.name + (o.replay_path.empty() ? "" : " (replay of " + o.replay_path + ")");
+  w.render.width = frames.width;
+  w.render.height = frames.height;
+  w.render.textures = frames.textures;
+  w.render.shadows = frames.shadows;
+  w.render.textures_dir = frames.textures_dir;
+  w.camera = frames.camera;
+  w.camera_origin = spec.body.position;  // --camera is given in world coordinates at the start
+  w.realtime_factor = o.realtime_factor.value_or(1);
+  w.start_paused = o.pause;
+  if (o.window_frames) w.frames_dir = *o.window_frames;
+  w.interrupt = &stop_signal;
+  return w;
+}
+
 void add_frame_stats(Summary& summary, const FrameStats& stats) {
   summary.set("frames", static_cast<long>(stats.frames));
   summary.set("render_s", stats.render_s);
@@ -192,18 +238,39 @@ void check_replay_log(const std::string& path, const RobotSpec& spec) {
 }
 
 // Frames from a telemetry log, no physics: the same scenes the live run drew.
-int replay(const RobotEntry& program, const Options& o, const RobotSpec& spec, FrameRecorderOptions frames) {
-  std::ifstream log = open_replay_log(o.replay_path);
-  FrameRecorder recorder(frames);
-  FrameObserver observer(spec, recorder);
-  const long rows = parse_telemetry_log(log, o.replay_path, spec.leg_count(), [&](double t, const BodyPoses& poses) {
-    if (!stop_signal) observer.offer(t, poses);
-  });
-  FrameStats stats = recorder.finish();
+int replay(const RobotEntry& program, const Options& o, const RobotSpec& spec, FrameRecorderOptions frames,
+           WindowSession* window) {
+  std::unique_ptr<FrameRecorder> recorder;
+  std::unique_ptr<FrameObserver> observer;
+  if (frames.records()) {
+    recorder = std::make_unique<FrameRecorder>(frames);
+    observer = std::make_unique<FrameObserver>(spec, *recorder);
+  }
+  const SceneBuilder scene = registered_robot(spec.kind).scene;
+  long rows = 0;
+  WindowVerdict verdict = WindowVerdict::Restart;
+  while (verdict == WindowVerdict::Restart) {  // r in the window reads the log again from its start
+    verdict = WindowVerdict::Continue;
+    std::ifstream log = open_replay_log(o.replay_path);
+    rows = parse_telemetry_log(log, o.replay_path, spec.leg_count(), [&](double t, const BodyPoses& poses) {
+      if (stop_signal || verdict != WindowVerdict::Continue) return;
+      if (observer) observer->offer(t, poses);
+      if (window) {
+        RunStatus status;
+        status.time = t;
+        verdict = window->offer(t, [&] { return scene(spec, poses, t); }, status);
+      }
+    });
+  }
+  std::optional<FrameStats> stats;
+  if (recorder) stats = recorder->finish();
+  std::optional<WindowStats> window_stats;
+  if (window) window_stats = window->finish();
   if (stop_signal) return 128 + stop_signal;
-  if (!o.quiet)
+  if (!o.quiet && stats)
     std::printf("%s: replayed %s: %ld rows, %d frames, render %.3f s, encode %.3f s\n", program.kind.name.c_str(),
-                o.replay_path.c_str(), rows, stats.frames, stats.render_s, stats.encode_s);
+                o.replay_path.c_str(), rows, stats->frames, stats->render_s, stats->encode_s);
+  if (!o.quiet && window_stats) print_window_stats(program, *window_stats);
   return kExitOk;
 }
 
@@ -236,19 +303,17 @@ int run(const RobotEntry& program, const Options& o) {
     throw InputError("--perturb-seed " + std::to_string(*o.perturb_seed) + ": must be a whole number >= 0");
   const MotionCommand command = motion_command(o, spec);
   const FrameRecorderOptions frames = frame_options(o, spec);
-  if (!o.replay_path.empty() && !frames.records())
-    throw InputError("--replay: give --frames DIR and/or --video FILE.mp4 to render the log into");
+  check_window_options(o, frames);
+  if (!o.replay_path.empty() && !frames.records() && !o.window)
+    throw InputError("--replay: give --frames DIR and/or --video FILE.mp4 to render the log into, or --window");
   if (!o.replay_path.empty()) check_replay_log(o.replay_path, spec);
   if (frames.records()) FrameRecorder::validate(frames);  // may create the frames directory: inputs are valid
-  if (!o.replay_path.empty()) return replay(program, o, spec, frames);
-
-  // Inputs are valid: only now create outputs.
-  std::unique_ptr<AtomicOutputFile> csv;
-  std::unique_ptr<TelemetryWriter> telemetry;
-  if (!o.csv_path.empty()) {
-    csv = std::make_unique<AtomicOutputFile>(o.csv_path);
-    telemetry = std::make_unique<TelemetryWriter>(csv->stream(), spec.leg_count());
-  }
+  // Opened before any output exists: without a display nothing is left behind.
+  std::unique_ptr<WindowSession> window;
+  if (o.window) window = std::make_unique<WindowSession>(window_options(program, o, spec, frames));
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
+  if (!o.replay_path.empty()) return replay(program, o, spec, frames, window.get());
 
   RunRequest request;
   request.command = command;
@@ -256,18 +321,40 @@ int run(const RobotEntry& program, const Options& o) {
   if (!program.kind.gaits.empty()) request.gait = o.gait;
   request.duration_s = o.duration;
 
-  std::signal(SIGINT, request_stop);
-  std::signal(SIGTERM, request_stop);
+  // Inputs are valid: only now create outputs. The window only watches the
+  // run (after the telemetry has seen each step); r in it starts the run and
+  // its log afresh.
+  std::unique_ptr<AtomicOutputFile> csv;
+  std::unique_ptr<TelemetryWriter> telemetry;
   std::unique_ptr<FrameRecorder> recorder;
   std::unique_ptr<FrameObserver> frame_observer;
   if (frames.records()) {
     recorder = std::make_unique<FrameRecorder>(frames);
     frame_observer = std::make_unique<FrameObserver>(spec, *recorder);
   }
-  BothObservers observers(telemetry.get(), frame_observer.get());
-  RunOutcome outcome = run_simulation(spec, request, &observers, &stop_signal);
+  RunOutcome outcome;
+  WindowVerdict verdict = WindowVerdict::Restart;
+  while (verdict == WindowVerdict::Restart) {
+    telemetry.reset();
+    csv.reset();  // a restarted run's log replaces the abandoned one
+    if (!o.csv_path.empty()) {
+      csv = std::make_unique<AtomicOutputFile>(o.csv_path);
+      telemetry = std::make_unique<TelemetryWriter>(csv->stream(), spec.leg_count());
+    }
+    std::unique_ptr<WindowObserver> window_observer;
+    if (window) window_observer = std::make_unique<WindowObserver>(*window, spec);
+    BothObservers observers(telemetry.get(), window_observer ? static_cast<StepObserver*>(window_observer.get())
+                                                             : frame_observer.get());
+    outcome = run_simulation(spec, request, &observers, [&] {
+      return stop_signal != 0 || (window_observer && window_observer->stop_requested());
+    });
+    verdict = window_observer && !stop_signal ? window_observer->verdict() : WindowVerdict::Continue;
+    if (verdict == WindowVerdict::Quit) outcome.interrupted = false;  // the user ended the run: outputs complete
+  }
   std::optional<FrameStats> frame_stats;
   if (recorder) frame_stats = recorder->finish();  // every queued frame written whole, even when interrupted
+  std::optional<WindowStats> window_stats;
+  if (window) window_stats = window->finish();
   if (outcome.interrupted) {
     if (csv) csv->commit_partial();  // every row written so far is whole
     std::fprintf(stderr, "%s: interrupted at t = %.3f s; outputs closed\n", program.kind.name.c_str(),
@@ -281,6 +368,7 @@ int run(const RobotEntry& program, const Options& o) {
   if (csv) csv->commit();
   if (!o.summary_json_path.empty()) write_file_atomically(o.summary_json_path, summary_json(summary));
   if (!o.quiet) std::fputs(summary_text(summary).c_str(), stdout);
+  if (!o.quiet && window_stats) print_window_stats(program, *window_stats);
   return kExitOk;
 }
 
@@ -333,6 +421,13 @@ int run_robot_program(const std::string& name, int argc, char** argv) {
   app.add_flag("--camera-fixed", o.camera_fixed, "keep the camera still instead of following the robot");
   app.add_option("--replay", o.replay_path,
                  "render frames from a telemetry CSV written by --csv, without running physics");
+  app.add_flag("--window", o.window,
+               "show the run (or --replay) in an X11 window on $DISPLAY, in real time; h in it lists the keys");
+  app.add_option("--realtime-factor", o.realtime_factor,
+                 "with --window: simulated seconds per wall second (default 1; + and - in the window)");
+  app.add_flag("--pause", o.pause, "with --window: start paused (Ctrl-P runs, Ctrl-O steps)");
+  app.add_option("--window-frames", o.window_frames,
+                 "with --window: where Ctrl-W writes PNG frames (default window_frames; new or empty)");
   app.add_flag("--list-columns", o.list_columns, "print the telemetry columns (name, unit, meaning) and exit");
   app.add_flag("--list-keys", o.list_keys, "print every robot-file key (unit, allowed values, meaning) and exit");
   app.add_flag("--json", o.json, "with --list-keys or --list-columns: print it as JSON");

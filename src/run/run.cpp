@@ -30,6 +30,12 @@ double symmetric_unit(std::mt19937_64& rng) { return static_cast<double>(rng() >
 
 RunOutcome run_simulation(const RobotSpec& spec, const RunRequest& request, StepObserver* extra,
                           const volatile std::sig_atomic_t* stop) {
+  if (stop == nullptr) return run_simulation(spec, request, extra, std::function<bool()>{});
+  return run_simulation(spec, request, extra, [stop] { return *stop != 0; });
+}
+
+RunOutcome run_simulation(const RobotSpec& spec, const RunRequest& request, StepObserver* extra,
+                          const std::function<bool()>& stop_requested) {
   Simulation sim(spec, request.command, request.initial, request.gait);
   RunStatistics statistics(request.duration_s / 2, spec.leg_count());
   Fanout observers(statistics, extra);
@@ -37,7 +43,7 @@ RunOutcome run_simulation(const RobotSpec& spec, const RunRequest& request, Step
   RunOutcome outcome;
   const auto start = std::chrono::steady_clock::now();
   while (sim.steps() < total_steps) {
-    if (stop && *stop) {
+    if (stop_requested && stop_requested()) {
       outcome.interrupted = true;
       break;
     }

@@ -4,6 +4,7 @@
 
 #include <csignal>
 #include <cstdint>
+#include <functional>
 #include <string>
 
 #include "hopsim/run/simulation.hpp"
@@ -28,6 +29,10 @@ struct RunOutcome {
 // observer (telemetry, frames) sees every step after the statistics do.
 RunOutcome run_simulation(const RobotSpec& spec, const RunRequest& request, StepObserver* extra = nullptr,
                           const volatile std::sig_atomic_t* stop = nullptr);
+// The same, stopping when stop_requested() says so between steps (a signal
+// or an interactive window's quit or restart).
+RunOutcome run_simulation(const RobotSpec& spec, const RunRequest& request, StepObserver* extra,
+                          const std::function<bool()>& stop_requested);
 
 // Small seeded random spin of the resting start: uniform in +-amplitude
 // (rad/s) about y only for planar robots, about all three axes in 3D.

@@ -1,0 +1,50 @@
+#include "hopsim/window/window_keys.hpp"
+
+#include <cctype>
+
+namespace hopsim {
+
+WindowAction action_for_key(char key, bool ctrl) {
+  const char letter = static_cast<char>(std::tolower(static_cast<unsigned char>(key)));
+  if (ctrl) {
+    switch (letter) {
+      case 't': return WindowAction::ToggleTextures;
+      case 's': return WindowAction::ToggleShadows;
+      case 'p': return WindowAction::TogglePause;
+      case 'o': return WindowAction::StepOnce;
+      case 'v': return WindowAction::PrintViewpoint;
+      case 'w': return WindowAction::ToggleFrameWriting;
+      case 'x': return WindowAction::Quit;
+      default: return WindowAction::None;
+    }
+  }
+  switch (key) {
+    case 'r': return WindowAction::Restart;
+    case 's': return WindowAction::PrintViewpoint;
+    case 'f': return WindowAction::ToggleFollow;
+    case 'h': return WindowAction::ToggleHelp;
+    case 'i': return WindowAction::ToggleOverlay;
+    case '+': case '=': return WindowAction::Faster;
+    case '-': return WindowAction::Slower;
+    default: return WindowAction::None;
+  }
+}
+
+std::vector<std::string> window_help_lines() {
+  return {
+      "left drag      turn: heading and pitch",
+      "right drag     move sideways and forward",
+      "middle drag    move sideways and up (or left+right)",
+      "Ctrl-T / Ctrl-S  textures / shadows on and off",
+      "Ctrl-P         pause;  Ctrl-O  one step while paused",
+      "Ctrl-V or s    print the viewpoint and its --camera",
+      "Ctrl-W         start / stop writing PNG frames",
+      "Ctrl-X         quit (outputs complete up to now)",
+      "r              restart the run at t = 0",
+      "f              camera follows the robot / stays",
+      "+ / -          real-time factor x2 / x0.5",
+      "i              status lines;  h  this help",
+  };
+}
+
+}  // namespace hopsim

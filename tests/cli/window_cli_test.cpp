@@ -1,0 +1,340 @@
+// The robot programs' --window under a private Xvfb server, driven with
+// xdotool as a user would: keys, mouse drags, screenshots. Each test starts
+// its own server (Xvfb picks a free display number and reports it through
+// -displayfd), so tests can run side by side. Tests skip when Xvfb, xdotool
+// or ImageMagick's import are not installed; CI installs them.
+#include <fcntl.h>
+#include <sys/stat.h>
+
+#include <cstdlib>
+#include <optional>
+
+#include "cli_fixture.hpp"
+#include "hopsim/io/data_paths.hpp"
+#include "hopsim/render/png_image.hpp"
+
+namespace hopsim {
+namespace {
+
+using namespace std::chrono_literals;
+
+// A screenshot as RGB8 rows, read from the binary PPM ImageMagick writes.
+struct Screenshot {
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint8_t> rgb;
+  bool operator==(const Screenshot&) const = default;
+};
+
+std::optional<Screenshot> read_ppm(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string magic;
+  int max_value = 0;
+  Screenshot shot;
+  if (!(in >> magic >> shot.width >> shot.height >> max_value) || magic != "P6" || max_value != 255) return {};
+  in.get();  // the one whitespace byte before the pixels
+  shot.rgb.resize(static_cast<std::size_t>(shot.width) * shot.height * 3);
+  if (!in.read(reinterpret_cast<char*>(shot.rgb.data()), static_cast<std::streamsize>(shot.rgb.size()))) return {};
+  return shot;
+}
+
+// Largest difference of one channel between two images of one size.
+int largest_channel_difference(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b) {
+  int largest = 0;
+  for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) largest = std::max(largest, std::abs(a[i] - b[i]));
+  return largest;
+}
+
+class WindowCli : public ProgramCli {
+ protected:
+  void SetUp() override {
+    for (const char* tool : {"Xvfb", "xdotool", "import", "xwininfo"})
+      if (!program_on_path(tool)) GTEST_SKIP() << tool << " is not installed";
+    ProgramCli::SetUp();
+  }
+
+  void TearDown() override {
+    if (program_pid_ > 0) {
+      ::kill(program_pid_, SIGKILL);
+      ::waitpid(program_pid_, nullptr, 0);
+    }
+    if (xvfb_pid_ > 0) {
+      ::kill(xvfb_pid_, SIGTERM);
+      ::waitpid(xvfb_pid_, nullptr, 0);
+    }
+    if (!dir_.empty()) ProgramCli::TearDown();
+  }
+
+  // Starts Xvfb with one screen of width x height; returns its display (":N").
+  void start_xvfb(int width, int height) {
+    int pipe_fds[2];
+    ASSERT_EQ(::pipe(pipe_fds), 0);
+    std::vector<std::string> args = {"Xvfb", "-displayfd", std::to_string(pipe_fds[1]), "-screen", "0",
+                                     std::to_string(width) + "x" + std::to_string(height) + "x24",
+                                     "-nolisten", "tcp"};
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addclose(&actions, pipe_fds[0]);
+    posix_spawn_file_actions_addopen(&actions, 2, (dir_ / "xvfb.log").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    ASSERT_EQ(spawn(args, &actions, environ, xvfb_pid_), 0);
+    posix_spawn_file_actions_destroy(&actions);
+    ::close(pipe_fds[1]);
+    std::string number;
+    char c = 0;
+    while (::read(pipe_fds[0], &c, 1) == 1 && c != '\n') number += c;
+    ::close(pipe_fds[0]);
+    ASSERT_FALSE(number.empty()) << "Xvfb did not start: " << slurp(dir_ / "xvfb.log");
+    display_ = ":" + number;
+  }
+
+  static int spawn(std::vector<std::string> args, posix_spawn_file_actions_t* actions, char** env, pid_t& pid) {
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    return posix_spawnp(&pid, argv[0], actions, nullptr, argv.data(), env);
+  }
+
+  // Starts `program args` on the Xvfb display, its output into out.txt and err.txt.
+  void start_program(std::vector<std::string> args, const std::string& program = "monopod") {
+    args.insert(args.begin(), test::program(program));
+    std::vector<std::string> env_strings = {"DISPLAY=" + display_, "PATH=" + std::string(std::getenv("PATH"))};
+    for (char** e = environ; *e; ++e)
+      if (std::string_view(*e).starts_with("LSAN_OPTIONS=") || std::string_view(*e).starts_with("ASAN_OPTIONS="))
+        env_strings.push_back(*e);
+    std::vector<char*> env;
+    for (auto& e : env_strings) env.push_back(e.data());
+    env.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 1, (dir_ / "out.txt").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_addopen(&actions, 2, (dir_ / "err.txt").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    ASSERT_EQ(::chdir(dir_.c_str()), 0);
+    ASSERT_EQ(spawn(args, &actions, env.data(), program_pid_), 0);
+    posix_spawn_file_actions_destroy(&actions);
+    window_id_ = x_command("xdotool search --sync --name '^HopSim " + program + "'");
+    ASSERT_FALSE(window_id_.empty()) << slurp(dir_ / "err.txt");
+    window_id_ = window_id_.substr(0, window_id_.find('\n'));
+    x_command("xdotool mousemove 5 5");  // keys go to the window under the pointer (no window manager)
+  }
+
+  // Runs an X client on the display; returns what it printed.
+  std::string x_command(const std::string& command) {
+    const fs::path out = dir_ / "x_command.txt";
+    const std::string line = "DISPLAY=" + display_ + " " + command + " > '" + out.string() + "' 2>&1";
+    EXPECT_EQ(std::system(line.c_str()), 0) << command << ": " << slurp(out);
+    return slurp(out);
+  }
+
+  void key(const std::string& keys) { x_command("xdotool key " + keys); }
+
+  // Waits for the program to exit; its exit code, -1 if it had to be killed.
+  int wait_exit(std::chrono::seconds limit = 60s) {
+    const auto give_up = std::chrono::steady_clock::now() + limit;
+    int status = 0;
+    while (std::chrono::steady_clock::now() < give_up) {
+      if (::waitpid(program_pid_, &status, WNOHANG) == program_pid_) {
+        program_pid_ = 0;
+        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+      }
+      std::this_thread::sleep_for(20ms);
+    }
+    return -1;
+  }
+
+  // Waits until the program's output holds a line starting with `prefix`
+  // and ending with `suffix`, after the first `skip` such lines; returns what
+  // lies between.
+  std::string wait_for_line(const std::string& prefix, const std::string& suffix = "", int skip = 0) {
+    const auto give_up = std::chrono::steady_clock::now() + 60s;
+    while (std::chrono::steady_clock::now() < give_up) {
+      int seen = 0;
+      for (const std::string& line : lines_of(slurp(dir_ / "out.txt"))) {
+        if (line.size() < prefix.size() + suffix.size() || !line.starts_with(prefix) || !line.ends_with(suffix))
+          continue;
+        if (seen++ == skip) return line.substr(prefix.size(), line.size() - prefix.size() - suffix.size());
+      }
+      std::this_thread::sleep_for(20ms);
+    }
+    ADD_FAILURE() << "no line " << prefix << "..." << suffix << " in:\n"
+                  << slurp(dir_ / "out.txt") << slurp(dir_ / "err.txt");
+    return {};
+  }
+
+  Screenshot screenshot() {
+    const fs::path shot = dir_ / "shot.ppm";
+    x_command("import -depth 8 -window root ppm:'" + shot.string() + "'");
+    std::optional<Screenshot> image = read_ppm(shot);
+    EXPECT_TRUE(image.has_value());
+    return image.value_or(Screenshot{});
+  }
+
+  // Takes screenshots until `wanted` holds (the program draws a key's effect
+  // at its next event poll); the last one.
+  Screenshot screenshot_until(const std::function<bool(const Screenshot&)>& wanted) {
+    const auto give_up = std::chrono::steady_clock::now() + 20s;
+    Screenshot shot = screenshot();
+    while (!wanted(shot) && std::chrono::steady_clock::now() < give_up) {
+      std::this_thread::sleep_for(100ms);
+      shot = screenshot();
+    }
+    return shot;
+  }
+
+  static std::vector<std::string> lines_of(const std::string& text) {
+    std::vector<std::string> lines;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+    return lines;
+  }
+
+  std::string display_;
+  std::string window_id_;
+  pid_t xvfb_pid_ = 0;
+  pid_t program_pid_ = 0;
+};
+
+constexpr double kStep = 0.005;  // s, robots/monopod2d.toml's sim.step
+
+double csv_time(const std::string& row) { return std::stod(row.substr(0, row.find(','))); }
+
+TEST_F(WindowCli, WithoutADisplayExitsTwoNamingItAndWritesNothing) {
+  for (const char* display : {"unset", ":7391"}) {
+    const std::string env = std::string(display) == "unset" ? "env -u DISPLAY " : "env DISPLAY=:7391 ";
+    const std::string command = "cd '" + dir_.string() + "' && " + env + "'" + test::program("monopod") +
+                                "' --window --csv out.csv --summary-json out.json > stdout.txt 2> stderr.txt";
+    const int status = std::system(command.c_str());
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 2) << display;
+    const std::string err = slurp(dir_ / "stderr.txt");
+    EXPECT_NE(err.find("--window: cannot open the X display"), std::string::npos) << err;
+    EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+    EXPECT_EQ(slurp(dir_ / "stdout.txt"), "");
+    EXPECT_FALSE(fs::exists(dir_ / "out.csv"));
+    EXPECT_FALSE(fs::exists(dir_ / "out.json"));
+    fs::remove(dir_ / "stdout.txt");
+    fs::remove(dir_ / "stderr.txt");
+  }
+}
+
+TEST_F(WindowCli, OpensAtTheRequestedSizeAndCtrlXExitsZero) {
+  start_xvfb(640, 480);
+  start_program({"--window", "--pause", "--size", "320x200"});
+  wait_for_line("paused at t = ", " s");
+  const std::string info = x_command("xwininfo -id " + window_id_);
+  EXPECT_NE(info.find("Width: 320\n"), std::string::npos) << info;
+  EXPECT_NE(info.find("Height: 200\n"), std::string::npos) << info;
+  key("ctrl+x");
+  EXPECT_EQ(wait_exit(), 0) << slurp(dir_ / "err.txt");
+}
+
+TEST_F(WindowCli, CtrlPStopsTimeCtrlOStepsOnceAndCtrlXEndsWithCompleteOutputs) {
+  start_xvfb(640, 480);
+  start_program({"--window", "--duration", "60", "--csv", "window.csv", "--summary-json", "window.json"});
+  std::this_thread::sleep_for(500ms);
+  key("ctrl+p");
+  const double paused_at = std::stod(wait_for_line("paused at t = ", " s"));
+  EXPECT_GT(paused_at, 0);
+  std::this_thread::sleep_for(1s);  // paused: simulated time stays
+  key("ctrl+o");
+  EXPECT_NEAR(std::stod(wait_for_line("paused at t = ", " s", 1)), paused_at + kStep, 1e-9);
+  key("ctrl+o");
+  const double last = std::stod(wait_for_line("paused at t = ", " s", 2));
+  EXPECT_NEAR(last, paused_at + 2 * kStep, 1e-9);
+  key("ctrl+x");
+  ASSERT_EQ(wait_exit(), 0) << slurp(dir_ / "err.txt");
+  // The log ends at the last state shown: a whole run up to then, row by row
+  // the same as a run without the window.
+  const std::vector<std::string> rows = lines_of(slurp(dir_ / "window.csv"));
+  ASSERT_GT(rows.size(), 2u);
+  EXPECT_NEAR(csv_time(rows.back()), last, 1e-9);
+  EXPECT_EQ(rows.size(), 1 + std::lround(last / kStep) + 1);
+  EXPECT_NE(slurp(dir_ / "window.json").find("\"steps\""), std::string::npos);
+  EXPECT_NE(slurp(dir_ / "out.txt").find("window: "), std::string::npos);
+  Result plain = run("--duration 60 --csv plain.csv");
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  const std::string plain_log = slurp(dir_ / "plain.csv");
+  const std::string window_log = slurp(dir_ / "window.csv");
+  EXPECT_EQ(plain_log.substr(0, window_log.size()), window_log);
+}
+
+TEST_F(WindowCli, TelemetryIsTheSameWithAndWithoutTheWindow) {
+  start_xvfb(640, 480);
+  for (const std::string program : {"monopod", "quadruped"}) {
+    start_program({"--window", "--realtime-factor", "4", "--duration", "2", "--csv", "window.csv"}, program);
+    ASSERT_EQ(wait_exit(), 0) << slurp(dir_ / "err.txt");
+    const Result plain = run("--duration 2 --csv plain.csv", program);
+    ASSERT_EQ(plain.exit_code, 0) << plain.err;
+    const std::string window_log = slurp(dir_ / "window.csv");
+    EXPECT_GT(window_log.size(), 1000u);
+    EXPECT_TRUE(window_log == slurp(dir_ / "plain.csv")) << program << ": the logs differ";
+  }
+}
+
+TEST_F(WindowCli, RStartsTheRunAgainAtTimeZero) {
+  start_xvfb(640, 480);
+  start_program({"--window", "--pause", "--duration", "60", "--csv", "window.csv"});
+  EXPECT_EQ(wait_for_line("paused at t = ", " s"), "0");
+  key("ctrl+p");
+  std::this_thread::sleep_for(500ms);
+  key("ctrl+p");
+  EXPECT_GT(std::stod(wait_for_line("paused at t = ", " s", 1)), 0);
+  key("r");
+  EXPECT_EQ(wait_for_line("paused at t = ", " s", 2), "0");  // still paused, now at the start
+  key("ctrl+x");
+  ASSERT_EQ(wait_exit(), 0) << slurp(dir_ / "err.txt");
+  const std::vector<std::string> rows = lines_of(slurp(dir_ / "window.csv"));
+  ASSERT_EQ(rows.size(), 2u);  // the header and the restarted run's t = 0: the first run's log is gone
+  EXPECT_EQ(csv_time(rows[1]), 0);
+}
+
+TEST_F(WindowCli, CtrlTAndCtrlSChangeThePixels) {
+  start_xvfb(320, 240);
+  start_program({"--window", "--pause", "--size", "320x240"});
+  wait_for_line("paused at t = ", " s");
+  key("i");  // no status text: only the scene changes
+  std::this_thread::sleep_for(500ms);  // i redraws at the next event poll
+  const Screenshot start = screenshot();
+  key("ctrl+t");
+  const Screenshot plain = screenshot_until([&](const Screenshot& s) { return !(s == start); });
+  EXPECT_GT(largest_channel_difference(plain.rgb, start.rgb), 20) << "Ctrl-T changed nothing";
+  key("ctrl+t");
+  const Screenshot again = screenshot_until([&](const Screenshot& s) { return s == start; });
+  EXPECT_TRUE(again == start) << "textures back on should draw the first picture again";
+  key("ctrl+s");
+  const Screenshot unshadowed = screenshot_until([&](const Screenshot& s) { return !(s == start); });
+  EXPECT_GT(largest_channel_difference(unshadowed.rgb, start.rgb), 20) << "Ctrl-S changed nothing";
+  key("ctrl+x");
+  EXPECT_EQ(wait_exit(), 0);
+}
+
+// The window shows the off-screen renderer's frame unchanged: a paused
+// window's screenshot equals --frames' frame of the same state and camera
+// BYTE FOR BYTE (a 24-bit TrueColor server stores the 8-bit channels as
+// they are). The view is dragged first, and the --camera that Ctrl-V prints
+// is what the off-screen run is given.
+TEST_F(WindowCli, CtrlVPrintsACameraThatReproducesThePausedWindowExactly) {
+  start_xvfb(320, 240);
+  start_program({"--window", "--pause", "--size", "320x240"});
+  wait_for_line("paused at t = ", " s");
+  key("i");
+  x_command("xdotool mousemove 100 100 mousedown 1 mousemove 130 110 mousemove 150 90 mouseup 1");
+  x_command("xdotool mousemove 150 90 mousedown 3 mousemove 160 120 mouseup 3");
+  x_command("xdotool mousemove 5 5");
+  key("ctrl+v");
+  const std::string viewpoint = "Viewpoint = " + wait_for_line("Viewpoint = ");
+  const std::string camera = wait_for_line("--camera ");
+  EXPECT_EQ(viewpoint.find("Viewpoint = (0.6,"), std::string::npos) << "the drags did not move the view";
+  const Result frames = run("--frames frames --duration 0.02 --fps 50 --size 320x240 --camera " + camera);
+  ASSERT_EQ(frames.exit_code, 0) << frames.err;
+  const RgbImage frame = read_png((dir_ / "frames" / "frame_000001.png").string());
+  const Screenshot shot = screenshot_until([&](const Screenshot& s) { return s.rgb == frame.pixels; });
+  ASSERT_EQ(shot.width, 320);
+  ASSERT_EQ(shot.height, 240);
+  EXPECT_EQ(largest_channel_difference(shot.rgb, frame.pixels), 0) << "camera " << camera;
+  EXPECT_TRUE(shot.rgb == frame.pixels);
+  key("ctrl+x");
+  EXPECT_EQ(wait_exit(), 0);
+}
+
+}  // namespace
+}  // namespace hopsim
