@@ -178,8 +178,9 @@ FrameRecorderOptions frame_options(const Options& o, const RobotSpec& spec) {
 }
 
 void print_window_stats(const RobotEntry& program, const WindowStats& stats) {
-  std::printf("%s: window: %ld frames in %.2f s of wall time, %.1f frames/s\n", program.kind.name.c_str(),
-              stats.frames, stats.wall_s, stats.frames_per_second());
+  std::printf("%s: window: %ld frames shown, %.1f frames/s while running; drawing and copying one took %.2f ms (%.0f/s)\n",
+              program.kind.name.c_str(), stats.frames, stats.frames_per_second(),
+              stats.frames > 0 ? 1e3 * stats.drawing_s / stats.frames : 0.0, stats.drawable_per_second());
 }
 
 // --window and the options that only it takes, checked before anything opens.

@@ -141,7 +141,8 @@ void WindowSession::handle(const WindowEvent& event, const Scene& scene) {
   }
 }
 
-void WindowSession::present(const Scene& scene, const RunStatus& status) {
+void WindowSession::present(const Scene& scene, const RunStatus& status, bool running) {
+  const double started = now();
   renderer_->render(scene, camera_for(rig_, scene), rgb_);
   const double wall = now();
   ++fps_frames_;
@@ -164,13 +165,18 @@ void WindowSession::present(const Scene& scene, const RunStatus& status) {
   }
   if (show_help_) text.help = window_help_lines();
   window_.show(rgb_, text);
-  if (writing_frames_ && !paused_) {
+  drawing_s_ += now() - started;
+  if (writing_frames_ && running) {
     std::vector<std::uint8_t> copy = frame_writer_->take_buffer();
     copy.assign(rgb_.begin(), rgb_.end());
     frame_writer_->submit(std::move(copy));
   }
   ++frames_;
-  last_frame_wall_ = wall;
+  if (running && last_running_frame_ >= 0) {
+    ++running_intervals_;
+    running_s_ += wall - last_running_frame_;
+  }
+  last_running_frame_ = running ? wall : -1;
 }
 
 WindowVerdict WindowSession::offer(double t, const std::function<Scene()>& scene_now,
@@ -194,7 +200,7 @@ WindowVerdict WindowSession::offer(double t, const std::function<Scene()>& scene
       std::fprintf(options_.messages, "paused at t = %s s\n", shortest_decimal(t).c_str());
     }
     std::fflush(options_.messages);
-    present(scene, status);
+    present(scene, status, false);
     while (((paused_ && !step_once_) || hold) && verdict_ == WindowVerdict::Continue && !interrupted()) {
       WindowEvent event;
       view_changed_ = false;
@@ -202,7 +208,7 @@ WindowVerdict WindowSession::offer(double t, const std::function<Scene()>& scene
         handle(event, scene);
         if (verdict_ != WindowVerdict::Continue) break;
       }
-      if (view_changed_) present(scene, status);
+      if (view_changed_) present(scene, status, false);
     }
     pacer_.anchor(t, now());
     next_frame_at_ = now() + kFrameInterval;
@@ -223,7 +229,7 @@ WindowVerdict WindowSession::offer(double t, const std::function<Scene()>& scene
     const Scene scene = scene_now();
     WindowEvent event;
     while (verdict_ == WindowVerdict::Continue && window_.poll(event)) handle(event, scene);
-    present(scene, status);
+    present(scene, status, true);
     next_frame_at_ = std::max(next_frame_at_ + kFrameInterval, wall);
   }
   return verdict_;
@@ -232,7 +238,9 @@ WindowVerdict WindowSession::offer(double t, const std::function<Scene()>& scene
 WindowStats WindowSession::finish() {
   WindowStats stats;
   stats.frames = frames_;
-  stats.wall_s = last_frame_wall_;
+  stats.running_intervals = running_intervals_;
+  stats.running_s = running_s_;
+  stats.drawing_s = drawing_s_;
   if (frame_writer_) frame_writer_->finish();
   frame_writer_.reset();
   return stats;

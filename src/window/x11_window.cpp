@@ -214,11 +214,13 @@ void X11Window::show(const std::vector<std::uint8_t>& rgb, const WindowText& tex
   for (std::size_t i = 0; i < text.status.size(); ++i)
     draw_line(6, 16 + static_cast<int>(i) * kLineHeight, text.status[i]);
   if (!text.help.empty()) {
+    // Top right, under the status lines, clear of a robot framed in the middle.
+    constexpr int kBoxWidth = 396;  // px, the longest help line in the fixed font and a margin
     const int box_height = static_cast<int>(text.help.size()) * kLineHeight + 12;
-    const int top = std::max(0, (height_ - box_height) / 2);
-    const int left = std::max(0, width_ / 2 - 190);
+    const int top = 16 + static_cast<int>(text.status.size()) * kLineHeight;
+    const int left = std::max(8, width_ - kBoxWidth);
     XSetForeground(display, x_->gc, black);
-    XFillRectangle(display, x_->back, x_->gc, left - 8, top, 396, static_cast<unsigned>(box_height));
+    XFillRectangle(display, x_->back, x_->gc, left - 8, top, kBoxWidth, static_cast<unsigned>(box_height));
     for (std::size_t i = 0; i < text.help.size(); ++i)
       draw_line(left, top + 16 + static_cast<int>(i) * kLineHeight, text.help[i]);
   }

@@ -11,5 +11,5 @@ hopsim_add_test(extreme_values_cli LABELS cli SOURCES extreme_values_test.cpp TI
 add_dependencies(extreme_values_cli ${robot_programs})
 hopsim_add_test(hopplot_cli LABELS cli SOURCES hopplot_cli_test.cpp LIBRARIES hopsim_render)
 add_dependencies(hopplot_cli hopplot monopod quadruped)
-hopsim_add_test(window_cli LABELS cli window SOURCES window_cli_test.cpp LIBRARIES hopsim_render TIMEOUT 180)
+hopsim_add_test(window_cli LABELS cli window SOURCES window_cli_test.cpp LIBRARIES hopsim_render X11::X11 TIMEOUT 180)
 add_dependencies(window_cli monopod quadruped)

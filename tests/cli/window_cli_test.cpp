@@ -13,6 +13,9 @@
 #include "hopsim/io/data_paths.hpp"
 #include "hopsim/render/png_image.hpp"
 
+// Last: Xlib's macros (None, Status, ...) would clash with the headers above.
+#include <X11/Xlib.h>
+
 namespace hopsim {
 namespace {
 
@@ -95,9 +98,12 @@ class WindowCli : public ProgramCli {
   }
 
   // Starts `program args` on the Xvfb display, its output into out.txt and err.txt.
-  void start_program(std::vector<std::string> args, const std::string& program = "monopod") {
+  // With find_window, waits for its window and points the pointer at it.
+  void start_program(std::vector<std::string> args, const std::string& program = "monopod",
+                     bool find_window = true) {
     args.insert(args.begin(), test::program(program));
-    std::vector<std::string> env_strings = {"DISPLAY=" + display_, "PATH=" + std::string(std::getenv("PATH"))};
+    const char* path = std::getenv("PATH");
+    std::vector<std::string> env_strings = {"DISPLAY=" + display_, "PATH=" + std::string(path ? path : "/usr/bin:/bin")};
     for (char** e = environ; *e; ++e)
       if (std::string_view(*e).starts_with("LSAN_OPTIONS=") || std::string_view(*e).starts_with("ASAN_OPTIONS="))
         env_strings.push_back(*e);
@@ -108,10 +114,11 @@ class WindowCli : public ProgramCli {
     posix_spawn_file_actions_init(&actions);
     posix_spawn_file_actions_addopen(&actions, 1, (dir_ / "out.txt").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     posix_spawn_file_actions_addopen(&actions, 2, (dir_ / "err.txt").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    ASSERT_EQ(::chdir(dir_.c_str()), 0);
+    posix_spawn_file_actions_addchdir_np(&actions, dir_.c_str());
     ASSERT_EQ(spawn(args, &actions, env.data(), program_pid_), 0);
     posix_spawn_file_actions_destroy(&actions);
-    window_id_ = x_command("xdotool search --sync --name '^HopSim " + program + "'");
+    if (!find_window) return;
+    window_id_ = x_command("timeout 60 xdotool search --sync --name '^HopSim " + program + "'");
     ASSERT_FALSE(window_id_.empty()) << slurp(dir_ / "err.txt");
     window_id_ = window_id_.substr(0, window_id_.find('\n'));
     x_command("xdotool mousemove 5 5");  // keys go to the window under the pointer (no window manager)
@@ -193,6 +200,24 @@ class WindowCli : public ProgramCli {
   pid_t program_pid_ = 0;
 };
 
+// Asks a window to close as a window manager does when its close button is
+// pressed: a WM_PROTOCOLS client message carrying WM_DELETE_WINDOW.
+bool send_delete_window(const std::string& display_name, const std::string& window_id) {
+  Display* display = XOpenDisplay(display_name.c_str());
+  if (display == nullptr) return false;
+  const Window window = std::stoul(window_id);
+  XEvent event{};
+  event.xclient.type = ClientMessage;
+  event.xclient.window = window;
+  event.xclient.message_type = XInternAtom(display, "WM_PROTOCOLS", False);
+  event.xclient.format = 32;
+  event.xclient.data.l[0] = static_cast<long>(XInternAtom(display, "WM_DELETE_WINDOW", False));
+  event.xclient.data.l[1] = CurrentTime;
+  const bool sent = XSendEvent(display, window, False, NoEventMask, &event) != 0;
+  XCloseDisplay(display);
+  return sent;
+}
+
 constexpr double kStep = 0.005;  // s, robots/monopod2d.toml's sim.step
 
 double csv_time(const std::string& row) { return std::stod(row.substr(0, row.find(','))); }
@@ -214,6 +239,18 @@ TEST_F(WindowCli, WithoutADisplayExitsTwoNamingItAndWritesNothing) {
     fs::remove(dir_ / "stdout.txt");
     fs::remove(dir_ / "stderr.txt");
   }
+}
+
+// Checked before the display is opened, so these need no X server.
+TEST_F(ProgramCli, WindowOptionsAreCheckedBeforeTheDisplay) {
+  expect_rejected("--pause", "--pause: only with --window");
+  expect_rejected("--realtime-factor 2", "--realtime-factor: only with --window");
+  expect_rejected("--window-frames shown", "--window-frames: only with --window");
+  expect_rejected("--window --realtime-factor 0", "--realtime-factor 0: must be in [1/64, 64]");
+  expect_rejected("--window --realtime-factor nan", "--realtime-factor");
+  expect_rejected("--window --realtime-factor 100", "--realtime-factor 100");
+  expect_rejected("--window --frames out", "--window: give --frames/--video without --window");
+  expect_rejected("--window --size 10x10", "--size 10x10");
 }
 
 TEST_F(WindowCli, OpensAtTheRequestedSizeAndCtrlXExitsZero) {
@@ -257,10 +294,71 @@ TEST_F(WindowCli, CtrlPStopsTimeCtrlOStepsOnceAndCtrlXEndsWithCompleteOutputs) {
   EXPECT_EQ(plain_log.substr(0, window_log.size()), window_log);
 }
 
+TEST_F(WindowCli, ClosingTheWindowEndsTheRunNormally) {
+  start_xvfb(640, 480);
+  start_program({"--window", "--duration", "60", "--csv", "window.csv", "--summary-json", "window.json"});
+  std::this_thread::sleep_for(700ms);
+  ASSERT_TRUE(send_delete_window(display_, window_id_));
+  ASSERT_EQ(wait_exit(), 0) << slurp(dir_ / "err.txt");
+  const std::vector<std::string> rows = lines_of(slurp(dir_ / "window.csv"));
+  ASSERT_GT(rows.size(), 10u);
+  EXPECT_LT(csv_time(rows.back()), 30);  // ended by the close, not by the duration
+  EXPECT_NE(slurp(dir_ / "window.json").find("\"steps\""), std::string::npos);
+  EXPECT_NE(slurp(dir_ / "out.txt").find("statistics"), std::string::npos) << "no summary printed";
+}
+
+TEST_F(WindowCli, CtrlWWritesTheShownFramesWhileRunning) {
+  start_xvfb(320, 240);
+  start_program({"--window", "--pause", "--size", "320x240", "--window-frames", "shown"});
+  wait_for_line("paused at t = ", " s");
+  key("ctrl+w");
+  wait_for_line("frames: writing into shown");
+  std::this_thread::sleep_for(300ms);
+  EXPECT_TRUE(fs::is_empty(dir_ / "shown")) << "frames written while paused";
+  key("ctrl+p");
+  std::this_thread::sleep_for(1s);
+  key("ctrl+w");
+  wait_for_line("frames: stopped writing into shown");
+  key("ctrl+x");
+  ASSERT_EQ(wait_exit(), 0) << slurp(dir_ / "err.txt");
+  std::vector<std::string> frames;
+  for (const auto& entry : fs::directory_iterator(dir_ / "shown")) frames.push_back(entry.path().filename().string());
+  std::sort(frames.begin(), frames.end());
+  ASSERT_GT(frames.size(), 10u);  // about 60 a second of wall time
+  EXPECT_EQ(frames.front(), "frame_000001.png");
+  const RgbImage first = read_png((dir_ / "shown" / frames.front()).string());
+  EXPECT_EQ(first.width, 320);
+  EXPECT_EQ(first.height, 240);
+}
+
+TEST_F(WindowCli, FKeepsTheViewWhereItIsAndStopsFollowing) {
+  start_xvfb(320, 240);
+  start_program({"--window", "--pause", "--size", "320x240"});
+  wait_for_line("paused at t = ", " s");
+  key("ctrl+v");
+  const std::string following = wait_for_line("Viewpoint = ");
+  EXPECT_EQ(wait_for_line("--camera ").find("--camera-fixed"), std::string::npos);
+  key("f");
+  key("s");  // the thesis programs' key for the same print
+  EXPECT_EQ(wait_for_line("Viewpoint = ", "", 1), following);
+  EXPECT_NE(wait_for_line("--camera ", "", 1).find(" --camera-fixed"), std::string::npos);
+  key("ctrl+x");
+  EXPECT_EQ(wait_exit(), 0);
+}
+
+TEST_F(WindowCli, ReplaysALogInTheWindow) {
+  ASSERT_EQ(run("--duration 1 --csv run.csv").exit_code, 0);
+  start_xvfb(640, 480);
+  start_program({"--replay", "run.csv", "--window", "--realtime-factor", "2"}, "monopod", false);
+  ASSERT_EQ(wait_exit(), 0) << slurp(dir_ / "err.txt");
+  const std::string out = slurp(dir_ / "out.txt");
+  EXPECT_NE(out.find("window: "), std::string::npos) << out;
+}
+
 TEST_F(WindowCli, TelemetryIsTheSameWithAndWithoutTheWindow) {
   start_xvfb(640, 480);
   for (const std::string program : {"monopod", "quadruped"}) {
-    start_program({"--window", "--realtime-factor", "4", "--duration", "2", "--csv", "window.csv"}, program);
+    start_program({"--window", "--realtime-factor", "4", "--duration", "2", "--csv", "window.csv"}, program, false);
     ASSERT_EQ(wait_exit(), 0) << slurp(dir_ / "err.txt");
     const Result plain = run("--duration 2 --csv plain.csv", program);
     ASSERT_EQ(plain.exit_code, 0) << plain.err;
@@ -303,6 +401,11 @@ TEST_F(WindowCli, CtrlTAndCtrlSChangeThePixels) {
   key("ctrl+s");
   const Screenshot unshadowed = screenshot_until([&](const Screenshot& s) { return !(s == start); });
   EXPECT_GT(largest_channel_difference(unshadowed.rgb, start.rgb), 20) << "Ctrl-S changed nothing";
+  key("ctrl+s");
+  EXPECT_TRUE(screenshot_until([&](const Screenshot& s) { return s == start; }) == start);
+  key("h");
+  const Screenshot help = screenshot_until([&](const Screenshot& s) { return !(s == start); });
+  EXPECT_GT(largest_channel_difference(help.rgb, start.rgb), 100) << "h showed no help";
   key("ctrl+x");
   EXPECT_EQ(wait_exit(), 0);
 }

@@ -40,9 +40,13 @@ struct WindowOptions {
 enum class WindowVerdict { Continue, Restart, Quit };
 
 struct WindowStats {
-  long frames = 0;     // frames shown
-  double wall_s = 0;   // s, from the window opening to the last frame
-  double frames_per_second() const { return wall_s > 0 ? frames / wall_s : 0; }
+  long frames = 0;            // frames shown
+  long running_intervals = 0; // gaps between two frames shown while running (not paused)
+  double running_s = 0;       // s of wall time those gaps add up to
+  double drawing_s = 0;       // s of wall time rendering frames and copying them to the window
+  double frames_per_second() const { return running_s > 0 ? running_intervals / running_s : 0; }
+  // Frames per second the machine could draw and copy, were they not paced to 60.
+  double drawable_per_second() const { return drawing_s > 0 ? frames / drawing_s : 0; }
 };
 
 class WindowSession {
@@ -65,7 +69,7 @@ class WindowSession {
   double now() const;  // s since the window opened
   void handle(const WindowEvent& event, const Scene& scene);
   void act(WindowAction action, const Scene& scene);
-  void present(const Scene& scene, const RunStatus& status);
+  void present(const Scene& scene, const RunStatus& status, bool running);
   void print_viewpoint(const Scene& scene);
   void toggle_frame_writing();
   void rebuild_renderer();
@@ -88,7 +92,10 @@ class WindowSession {
   double last_t_ = -1;           // s, the last state offered
   double next_frame_at_ = 0;     // s of wall time
   long frames_ = 0;
-  double last_frame_wall_ = 0;   // s
+  double last_running_frame_ = -1;  // s of wall time; -1: the last frame was not shown running
+  long running_intervals_ = 0;
+  double running_s_ = 0;         // s
+  double drawing_s_ = 0;         // s
   long fps_frames_ = 0;          // frames since fps_since_
   double fps_since_ = 0;         // s
   double fps_ = 0;               // frames per wall second, measured

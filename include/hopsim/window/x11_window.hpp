@@ -21,10 +21,10 @@ struct WindowEvent {
   int y = 0;             // px
 };
 
-// Text drawn over a frame: lines from the top-left corner, or centred for help.
+// Text drawn over a frame: status lines from the top-left corner, help in a box at the top right.
 struct WindowText {
   std::vector<std::string> status;  // top-left, one per line
-  std::vector<std::string> help;    // a box in the middle; empty: none
+  std::vector<std::string> help;    // a box at the top right; empty: none
 };
 
 class X11Window {

@@ -5,31 +5,29 @@
 namespace hopsim {
 namespace {
 
-TEST(WindowKeys, CtrlKeysAreDrawstuffs) {
-  EXPECT_EQ(action_for_key('t', true), WindowAction::ToggleTextures);
-  EXPECT_EQ(action_for_key('s', true), WindowAction::ToggleShadows);
-  EXPECT_EQ(action_for_key('p', true), WindowAction::TogglePause);
-  EXPECT_EQ(action_for_key('o', true), WindowAction::StepOnce);
-  EXPECT_EQ(action_for_key('v', true), WindowAction::PrintViewpoint);
-  EXPECT_EQ(action_for_key('w', true), WindowAction::ToggleFrameWriting);
-  EXPECT_EQ(action_for_key('x', true), WindowAction::Quit);
-  EXPECT_EQ(action_for_key('X', true), WindowAction::Quit);  // with Shift too
-  EXPECT_EQ(action_for_key('r', true), WindowAction::None);
-}
+struct KeyCase {
+  char key;
+  bool ctrl;
+  WindowAction action;
+};
 
-TEST(WindowKeys, PlainKeysAreThePrograms) {
-  EXPECT_EQ(action_for_key('r', false), WindowAction::Restart);
-  EXPECT_EQ(action_for_key('s', false), WindowAction::PrintViewpoint);
-  EXPECT_EQ(action_for_key('f', false), WindowAction::ToggleFollow);
-  EXPECT_EQ(action_for_key('h', false), WindowAction::ToggleHelp);
-  EXPECT_EQ(action_for_key('i', false), WindowAction::ToggleOverlay);
-  EXPECT_EQ(action_for_key('+', false), WindowAction::Faster);
-  EXPECT_EQ(action_for_key('=', false), WindowAction::Faster);
-  EXPECT_EQ(action_for_key('-', false), WindowAction::Slower);
-  // Without Ctrl, drawstuff's letters are not its commands.
-  EXPECT_EQ(action_for_key('t', false), WindowAction::None);
-  EXPECT_EQ(action_for_key('x', false), WindowAction::None);
-  EXPECT_EQ(action_for_key(0, false), WindowAction::None);
+TEST(WindowKeys, CtrlKeysAreDrawstuffsAndPlainKeysThePrograms) {
+  const KeyCase cases[] = {
+      {'t', true, WindowAction::ToggleTextures}, {'s', true, WindowAction::ToggleShadows},
+      {'p', true, WindowAction::TogglePause},    {'o', true, WindowAction::StepOnce},
+      {'v', true, WindowAction::PrintViewpoint}, {'w', true, WindowAction::ToggleFrameWriting},
+      {'x', true, WindowAction::Quit},           {'X', true, WindowAction::Quit},  // with Shift too
+      {'r', true, WindowAction::None},           {'r', false, WindowAction::Restart},
+      {'s', false, WindowAction::PrintViewpoint}, {'f', false, WindowAction::ToggleFollow},
+      {'h', false, WindowAction::ToggleHelp},    {'i', false, WindowAction::ToggleOverlay},
+      {'+', false, WindowAction::Faster},        {'=', false, WindowAction::Faster},
+      {'-', false, WindowAction::Slower},
+      // Without Ctrl, drawstuff's letters are not its commands.
+      {'t', false, WindowAction::None},          {'x', false, WindowAction::None},
+      {0, false, WindowAction::None},
+  };
+  for (const KeyCase& c : cases)
+    EXPECT_EQ(action_for_key(c.key, c.ctrl), c.action) << (c.ctrl ? "Ctrl-" : "") << c.key;
 }
 
 TEST(WindowKeys, TheHelpNamesEveryKey) {
