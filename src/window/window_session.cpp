@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <thread>
+#include <optional>
 
 #include "hopsim/core/errors.hpp"
 #include "hopsim/io/number_format.hpp"
@@ -116,6 +116,8 @@ void WindowSession::act(WindowAction action, const Scene& scene) {
     case WindowAction::Slower: {
       const double factor = pacer_.factor() * (action == WindowAction::Faster ? 2 : 0.5);
       pacer_.set_factor(std::clamp(factor, kMinFactor, kMaxFactor), last_t_, now());
+      std::fprintf(options_.messages, "real-time factor %s\n", shortest_decimal(pacer_.factor()).c_str());
+      std::fflush(options_.messages);
       break;
     }
   }
@@ -219,17 +221,25 @@ WindowVerdict WindowSession::offer(double t, const std::function<Scene()>& scene
     return verdict_;
   }
 
+  std::optional<Scene> scene;  // built at most once, and only when needed
+  const auto scene_here = [&]() -> const Scene& {
+    if (!scene) scene = scene_now();
+    return *scene;
+  };
+  // Until the state is due, events are answered at once: a slow factor leaves long gaps.
   const double due = pacer_.due_at(t);
-  if (due > wall) {
-    std::this_thread::sleep_for(std::chrono::duration<double>(due - wall));
-    wall = now();
+  for (; wall < due && !paused_ && verdict_ == WindowVerdict::Continue; wall = now()) {
+    WindowEvent event;
+    if (!window_.wait(event, due - wall)) continue;
+    view_changed_ = false;
+    handle(event, scene_here());
+    if (view_changed_) present(scene_here(), status, false);
   }
   pacer_.note_state(t, wall);
-  if (wall >= next_frame_at_) {
-    const Scene scene = scene_now();
+  if (wall >= next_frame_at_ && verdict_ == WindowVerdict::Continue) {
     WindowEvent event;
-    while (verdict_ == WindowVerdict::Continue && window_.poll(event)) handle(event, scene);
-    present(scene, status, true);
+    while (verdict_ == WindowVerdict::Continue && window_.poll(event)) handle(event, scene_here());
+    present(scene_here(), status, true);
     next_frame_at_ = std::max(next_frame_at_ + kFrameInterval, wall);
   }
   return verdict_;

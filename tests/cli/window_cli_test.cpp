@@ -368,6 +368,28 @@ TEST_F(WindowCli, TelemetryIsTheSameWithAndWithoutTheWindow) {
   }
 }
 
+TEST_F(WindowCli, PlusAndMinusChangeTheRealTimeFactor) {
+  start_xvfb(320, 240);
+  start_program({"--window", "--size", "320x240", "--duration", "600", "--realtime-factor", "0.25"});
+  key("plus");
+  EXPECT_EQ(wait_for_line("real-time factor "), "0.5");
+  key("minus");
+  key("minus");
+  EXPECT_EQ(wait_for_line("real-time factor ", "", 2), "0.125");
+  for (int i = 0; i < 6; ++i) key("plus");
+  EXPECT_EQ(wait_for_line("real-time factor ", "", 8), "8");
+  const auto since = std::chrono::steady_clock::now();
+  std::this_thread::sleep_for(1s);
+  key("ctrl+p");
+  const double paused_at = std::stod(wait_for_line("paused at t = ", " s"));
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+  // At x8 simulated time runs far ahead of the wall clock (at x1 it would be
+  // about 1 s); a loaded machine may lag, hence the loose bound.
+  EXPECT_GT(paused_at, 3 * wall) << "wall " << wall << " s";
+  key("ctrl+x");
+  EXPECT_EQ(wait_exit(), 0);
+}
+
 TEST_F(WindowCli, RStartsTheRunAgainAtTimeZero) {
   start_xvfb(640, 480);
   start_program({"--window", "--pause", "--duration", "60", "--csv", "window.csv"});
