@@ -14,6 +14,8 @@ namespace {
 
 constexpr double kFrameInterval = 1.0 / 60;  // s of wall time between frames while running
 constexpr double kPausedWait = 0.05;         // s, longest wait for an event while paused
+constexpr double kLateness = 0.002;          // s behind its due time that makes a state late
+constexpr double kLongestFrameGap = 0.1;     // s of wall time without a frame while catching up
 constexpr double kMinFactor = 1.0 / 64;
 constexpr double kMaxFactor = 64;
 
@@ -179,6 +181,7 @@ void WindowSession::present(const Scene& scene, const RunStatus& status, bool ru
     running_s_ += wall - last_running_frame_;
   }
   last_running_frame_ = running ? wall : -1;
+  last_frame_at_ = now();
 }
 
 WindowVerdict WindowSession::offer(double t, const std::function<Scene()>& scene_now,
@@ -236,7 +239,11 @@ WindowVerdict WindowSession::offer(double t, const std::function<Scene()>& scene
     if (view_changed_) present(scene_here(), status, false);
   }
   pacer_.note_state(t, wall);
-  if (wall >= next_frame_at_ && verdict_ == WindowVerdict::Continue) {
+  // Physics first: while the states are late, frames wait (up to
+  // kLongestFrameGap), else slow frames would hold the run to one step each.
+  const bool late = wall > pacer_.due_at(t) + kLateness;
+  if (wall >= next_frame_at_ && (!late || wall - last_frame_at_ >= kLongestFrameGap) &&
+      verdict_ == WindowVerdict::Continue) {
     WindowEvent event;
     while (verdict_ == WindowVerdict::Continue && window_.poll(event)) handle(event, scene_here());
     present(scene_here(), status, true);

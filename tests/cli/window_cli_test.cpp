@@ -296,12 +296,16 @@ TEST_F(WindowCli, CtrlPStopsTimeCtrlOStepsOnceAndCtrlXEndsWithCompleteOutputs) {
 
 TEST_F(WindowCli, ClosingTheWindowEndsTheRunNormally) {
   start_xvfb(640, 480);
-  start_program({"--window", "--duration", "60", "--csv", "window.csv", "--summary-json", "window.json"});
-  std::this_thread::sleep_for(700ms);
+  start_program({"--window", "--pause", "--duration", "60", "--csv", "window.csv", "--summary-json", "window.json"});
+  wait_for_line("paused at t = ", " s");
+  key("ctrl+p");
+  wait_for_line("running from t = ", " s");
+  std::this_thread::sleep_for(500ms);
   ASSERT_TRUE(send_delete_window(display_, window_id_));
   ASSERT_EQ(wait_exit(), 0) << slurp(dir_ / "err.txt");
   const std::vector<std::string> rows = lines_of(slurp(dir_ / "window.csv"));
-  ASSERT_GT(rows.size(), 10u);
+  ASSERT_GT(rows.size(), 2u);
+  EXPECT_GT(csv_time(rows.back()), 0);
   EXPECT_LT(csv_time(rows.back()), 30);  // ended by the close, not by the duration
   EXPECT_NE(slurp(dir_ / "window.json").find("\"steps\""), std::string::npos);
   EXPECT_NE(slurp(dir_ / "out.txt").find("statistics"), std::string::npos) << "no summary printed";

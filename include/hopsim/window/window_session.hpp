@@ -93,6 +93,7 @@ class WindowSession {
   double next_frame_at_ = 0;     // s of wall time
   long frames_ = 0;
   double last_running_frame_ = -1;  // s of wall time; -1: the last frame was not shown running
+  double last_frame_at_ = 0;     // s of wall time, when the last frame was on screen
   long running_intervals_ = 0;
   double running_s_ = 0;         // s
   double drawing_s_ = 0;         // s
