@@ -394,6 +394,26 @@ TEST_F(WindowCli, PlusAndMinusChangeTheRealTimeFactor) {
   EXPECT_EQ(wait_exit(), 0);
 }
 
+TEST_F(WindowCli, AFallStaysOnScreenUntilRestartOrQuit) {
+  // A spin of up to 10 rad/s tips the monopod past 45 degrees at t = 0.14 s.
+  start_xvfb(320, 240);
+  start_program({"--window", "--size", "320x240", "--perturb-seed", "1", "--perturb-amplitude", "10", "--csv",
+                 "window.csv"});
+  const std::string fall = wait_for_line("fell at t = ", " (r restarts, Ctrl-X quits)");
+  EXPECT_NE(fall.find("|pitch| above 45 deg"), std::string::npos) << fall;
+  std::this_thread::sleep_for(500ms);
+  EXPECT_EQ(::waitpid(program_pid_, nullptr, WNOHANG), 0) << "the program ended at the fall";
+  key("r");
+  EXPECT_EQ(wait_for_line("fell at t = ", " (r restarts, Ctrl-X quits)", 1), fall);  // the same run again
+  key("ctrl+x");
+  ASSERT_EQ(wait_exit(), 0) << slurp(dir_ / "err.txt");
+  const std::vector<std::string> rows = lines_of(slurp(dir_ / "window.csv"));
+  ASSERT_GT(rows.size(), 2u);
+  EXPECT_EQ(csv_time(rows[1]), 0);
+  EXPECT_NEAR(csv_time(rows.back()), 0.14, 1e-9);
+  EXPECT_NE(slurp(dir_ / "out.txt").find("FELL at 0.140 s"), std::string::npos);
+}
+
 TEST_F(WindowCli, RStartsTheRunAgainAtTimeZero) {
   start_xvfb(640, 480);
   start_program({"--window", "--pause", "--duration", "60", "--csv", "window.csv"});
