@@ -1,0 +1,42 @@
+#include "hopsim/window/window_keys.hpp"
+
+#include <gtest/gtest.h>
+
+namespace hopsim {
+namespace {
+
+struct KeyCase {
+  char key;
+  bool ctrl;
+  WindowAction action;
+};
+
+TEST(WindowKeys, CtrlKeysAreDrawstuffsAndPlainKeysThePrograms) {
+  const KeyCase cases[] = {
+      {'t', true, WindowAction::ToggleTextures}, {'s', true, WindowAction::ToggleShadows},
+      {'p', true, WindowAction::TogglePause},    {'o', true, WindowAction::StepOnce},
+      {'v', true, WindowAction::PrintViewpoint}, {'w', true, WindowAction::ToggleFrameWriting},
+      {'x', true, WindowAction::Quit},           {'X', true, WindowAction::Quit},  // with Shift too
+      {'r', true, WindowAction::None},           {'r', false, WindowAction::Restart},
+      {'s', false, WindowAction::PrintViewpoint}, {'f', false, WindowAction::ToggleFollow},
+      {'h', false, WindowAction::ToggleHelp},    {'i', false, WindowAction::ToggleOverlay},
+      {'+', false, WindowAction::Faster},        {'=', false, WindowAction::Faster},
+      {'-', false, WindowAction::Slower},
+      // Without Ctrl, drawstuff's letters are not its commands.
+      {'t', false, WindowAction::None},          {'x', false, WindowAction::None},
+      {0, false, WindowAction::None},
+  };
+  for (const KeyCase& c : cases)
+    EXPECT_EQ(action_for_key(c.key, c.ctrl), c.action) << (c.ctrl ? "Ctrl-" : "") << c.key;
+}
+
+TEST(WindowKeys, TheHelpNamesEveryKey) {
+  std::string help;
+  for (const std::string& line : window_help_lines()) help += line + "\n";
+  for (const char* key : {"Ctrl-T", "Ctrl-S", "Ctrl-P", "Ctrl-O", "Ctrl-V", "Ctrl-W", "Ctrl-X", "left drag",
+                          "right drag", "middle drag", "r ", "s ", "f ", "h ", "i ", "+ / -"})
+    EXPECT_NE(help.find(key), std::string::npos) << key;
+}
+
+}  // namespace
+}  // namespace hopsim
