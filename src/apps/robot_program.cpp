@@ -217,8 +217,10 @@ void check_window_options(const Options& o, const FrameRecorderOptions& frames) 
 }
 
 WindowOptions window_options(const RobotEntry& program, const Options& o, const RobotSpec& spec,
-                             const FrameRecorderOptions& frames) {
+                             const FrameRecorderOptions& frames, const MotionCommand& command) {
   WindowOptions w;
+  w.command = command;
+  w.command_limits = {spec.controller.max_speed, spec.controller.track_max_speed, spec.controller.track, spec.dim == 3};
   w.title = "HopSim " + program.kind.name + (o.replay_path.empty() ? "" : " (replay of " + o.replay_path + ")");
   w.render.width = frames.width;
   w.render.height = frames.height;
@@ -332,7 +334,7 @@ int run(const RobotEntry& program, const Options& o) {
   if (frames.records()) FrameRecorder::validate(frames);  // may create the frames directory: inputs are valid
   // Opened before any output exists: without a display nothing is left behind.
   std::unique_ptr<WindowSession> window;
-  if (o.window) window = std::make_unique<WindowSession>(window_options(program, o, spec, frames));
+  if (o.window) window = std::make_unique<WindowSession>(window_options(program, o, spec, frames, command));
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
   if (!o.replay_path.empty()) return replay(program, o, spec, frames, window.get());
@@ -368,9 +370,10 @@ int run(const RobotEntry& program, const Options& o) {
     if (window) window_observer = std::make_unique<WindowObserver>(*window, spec);
     BothObservers observers(telemetry.get(), window_observer ? static_cast<StepObserver*>(window_observer.get())
                                                              : frame_observer.get());
-    outcome = run_simulation(spec, request, &observers, [&] {
-      return stop_signal != 0 || (window_observer && window_observer->stop_requested());
-    });
+    outcome = run_simulation(
+        spec, request, &observers,
+        [&] { return stop_signal != 0 || (window_observer && window_observer->stop_requested()); },
+        [&] { return window ? window->take_command() : std::nullopt; });
     verdict = window_observer && !stop_signal ? window_observer->verdict() : WindowVerdict::Continue;
     if (verdict == WindowVerdict::Quit) outcome.interrupted = false;  // the user ended the run: outputs complete
   }

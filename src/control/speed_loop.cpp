@@ -20,11 +20,20 @@ VelocityTargets SpeedLoop::update(const MotionCommand& command, const Estimate& 
   // Ramp and integral run in the command's frame, so a turn of the heading
   // turns what the loop has learnt with it and is not slowed by the ramp.
   const double heading = command.heading_at(estimate.time);
-  const Vec2 commanded = command.desired_velocity(estimate.position, gains_.speed_limit());
+  const bool tracking = command.track.value_or(gains_.track);
+  const Vec2 commanded =
+      command.desired_velocity(estimate.position, tracking ? gains_.track_max_speed : gains_.max_speed);
   VelocityTargets targets;
   targets.desired = rotate_about_z(commanded, heading);
   targets.placement = targets.desired;
-  if (!gains_.track) return targets;
+  if (tracking && !was_tracking_) {
+    // Tracking turned on during the run: the ramp starts where the robot
+    // runs, the integral from nothing.
+    ramped_ = rotate_about_z(estimate.velocity.head<2>(), -heading);
+    integral_ = Vec2::Zero();
+  }
+  was_tracking_ = tracking;
+  if (!tracking) return targets;
   ramped_ = ramp_toward(ramped_, commanded, gains_.track_acceleration * step_);
   integral_ = speed_error_integral(integral_, ramped_, rotate_about_z(estimate.velocity.head<2>(), -heading),
                                    gains_.track_ki, step_, gains_.track_integral_limit);

@@ -35,7 +35,8 @@ RunOutcome run_simulation(const RobotSpec& spec, const RunRequest& request, Step
 }
 
 RunOutcome run_simulation(const RobotSpec& spec, const RunRequest& request, StepObserver* extra,
-                          const std::function<bool()>& stop_requested) {
+                          const std::function<bool()>& stop_requested,
+                          const std::function<std::optional<MotionCommand>()>& live_command) {
   Simulation sim(spec, request.command, request.initial, request.gait);
   RunStatistics statistics(request.duration_s / 2, spec.leg_count());
   Fanout observers(statistics, extra);
@@ -53,6 +54,8 @@ RunOutcome run_simulation(const RobotSpec& spec, const RunRequest& request, Step
       commands_applied = started;
       sim.set_command(request.schedule[started - 1].command);
     }
+    if (live_command)
+      if (const std::optional<MotionCommand> command = live_command()) sim.set_command(*command);
     if (!sim.step(&observers)) break;
   }
   RunReport report;

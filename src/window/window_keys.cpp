@@ -26,8 +26,19 @@ WindowAction action_for_key(char key, bool ctrl) {
     case 'i': return WindowAction::ToggleOverlay;
     case '+': case '=': return WindowAction::Faster;
     case '-': return WindowAction::Slower;
+    case 't': return WindowAction::ToggleTracking;
     default: return WindowAction::None;
   }
+}
+
+WindowAction action_for_arrow(ArrowKey arrow) {
+  switch (arrow) {
+    case ArrowKey::Up: return WindowAction::SpeedUp;
+    case ArrowKey::Down: return WindowAction::SpeedDown;
+    case ArrowKey::Left: return WindowAction::TurnLeft;
+    case ArrowKey::Right: return WindowAction::TurnRight;
+  }
+  return WindowAction::None;
 }
 
 std::vector<std::string> window_help_lines() {
@@ -43,6 +54,9 @@ std::vector<std::string> window_help_lines() {
       "r              restart the run at t = 0",
       "f              camera follows the robot / stays",
       "+ / -          real-time factor x2 / x0.5",
+      "up / down      speed command +-0.1 m/s",
+      "left / right   heading +-15 deg (3D)",
+      "t              tracking mode on / off",
       "i              status lines;  h  this help",
   };
 }

@@ -40,7 +40,14 @@ WindowSession::WindowSession(const WindowOptions& options)
       rig_(options.camera),
       pacer_(options.realtime_factor),
       opened_(Clock::now()),
-      paused_(options.start_paused) {}
+      paused_(options.start_paused),
+      live_command_(options.command) {}
+
+std::optional<MotionCommand> WindowSession::take_command() {
+  std::optional<MotionCommand> taken;
+  taken.swap(pending_command_);
+  return taken;
+}
 
 WindowSession::~WindowSession() = default;
 
@@ -104,7 +111,11 @@ void WindowSession::act(WindowAction action, const Scene& scene) {
     case WindowAction::PrintViewpoint: print_viewpoint(scene); break;
     case WindowAction::ToggleFrameWriting: toggle_frame_writing(); break;
     case WindowAction::Quit: verdict_ = WindowVerdict::Quit; break;
-    case WindowAction::Restart: verdict_ = WindowVerdict::Restart; break;
+    case WindowAction::Restart:
+      verdict_ = WindowVerdict::Restart;
+      live_command_ = options_.command;  // the run starts again with its own command
+      pending_command_.reset();
+      break;
     case WindowAction::ToggleFollow: {
       // The view stays where it is; only what it is relative to changes.
       const Camera camera = camera_for(rig_, scene);
@@ -122,12 +133,28 @@ void WindowSession::act(WindowAction action, const Scene& scene) {
       std::fflush(options_.messages);
       break;
     }
+    case WindowAction::SpeedUp:
+    case WindowAction::SpeedDown:
+    case WindowAction::TurnLeft:
+    case WindowAction::TurnRight:
+    case WindowAction::ToggleTracking:
+      view_changed_ = false;
+      if (const auto next = command_after(live_command_, action, options_.command_limits)) {
+        live_command_ = *next;
+        pending_command_ = *next;
+        std::fprintf(options_.messages, "%s\n",
+                     command_change_message(live_command_, action, options_.command_limits).c_str());
+        std::fflush(options_.messages);
+      }
+      break;
   }
 }
 
 void WindowSession::handle(const WindowEvent& event, const Scene& scene) {
   switch (event.kind) {
-    case WindowEvent::Kind::KeyTyped: act(action_for_key(event.key, event.ctrl), scene); break;
+    case WindowEvent::Kind::KeyTyped:
+      act(event.arrow ? action_for_arrow(*event.arrow) : action_for_key(event.key, event.ctrl), scene);
+      break;
     case WindowEvent::Kind::ButtonDown: drag_ = press_button(drag_, event.button, event.x, event.y); break;
     case WindowEvent::Kind::ButtonUp: drag_ = release_button(drag_, event.button, event.x, event.y); break;
     case WindowEvent::Kind::PointerMoved: {

@@ -13,6 +13,7 @@
 // Last: Xlib's macros (None, Success, Status, ...) would break Eigen's headers.
 #include <X11/Xlib.h>
 #include <X11/Xutil.h>
+#include <X11/keysym.h>
 
 namespace hopsim {
 
@@ -137,6 +138,13 @@ bool X11Window::translate(WindowEvent& event) {
       XLookupString(&x_event.xkey, text, sizeof text, &symbol, nullptr);  // the symbol with Shift, without Ctrl
       event.kind = WindowEvent::Kind::KeyTyped;
       event.key = symbol >= 0x20 && symbol < 0x7f ? static_cast<char>(symbol) : 0;
+      switch (symbol) {
+        case XK_Up: event.arrow = ArrowKey::Up; break;
+        case XK_Down: event.arrow = ArrowKey::Down; break;
+        case XK_Left: event.arrow = ArrowKey::Left; break;
+        case XK_Right: event.arrow = ArrowKey::Right; break;
+        default: break;
+      }
       event.ctrl = (x_event.xkey.state & ControlMask) != 0;
       event.x = x_event.xkey.x;
       event.y = x_event.xkey.y;

@@ -6,8 +6,10 @@
 #include <fcntl.h>
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <optional>
+#include <sstream>
 
 #include "cli_fixture.hpp"
 #include "hopsim/io/data_paths.hpp"
@@ -429,6 +431,59 @@ TEST_F(WindowCli, RStartsTheRunAgainAtTimeZero) {
   const std::vector<std::string> rows = lines_of(slurp(dir_ / "window.csv"));
   ASSERT_EQ(rows.size(), 2u);  // the header and the restarted run's t = 0: the first run's log is gone
   EXPECT_EQ(csv_time(rows[1]), 0);
+}
+
+TEST_F(WindowCli, ArrowKeysAndTChangeTheCommandTheRunFollows) {
+  start_xvfb(320, 240);
+  start_program({"--window", "--size", "320x240", "--duration", "600", "--csv", "window.csv"});
+  // The 2D monopod starts at its max_speed, 1.2 m/s.
+  key("Down");
+  EXPECT_EQ(wait_for_line("speed command ", " m/s"), "1.1");
+  key("Down");
+  key("Down");
+  EXPECT_EQ(wait_for_line("speed command ", " m/s", 2), "0.9");
+  key("Left");  // a planar robot has no heading: nothing happens
+  key("t");
+  EXPECT_EQ(wait_for_line("tracking "), "on");
+  std::this_thread::sleep_for(300ms);
+  key("ctrl+x");
+  ASSERT_EQ(wait_exit(), 0) << slurp(dir_ / "err.txt");
+  EXPECT_EQ(slurp(dir_ / "out.txt").find("heading "), std::string::npos);
+  // The log shows the run following each command from the step after its key.
+  const std::vector<std::string> rows = lines_of(slurp(dir_ / "window.csv"));
+  ASSERT_GT(rows.size(), 2u);
+  std::vector<std::string> header;
+  for (std::stringstream names(rows[0]); names.good();) header.emplace_back(), std::getline(names, header.back(), ',');
+  const size_t column = std::find(header.begin(), header.end(), "v_des_x") - header.begin();
+  ASSERT_LT(column, header.size());
+  std::vector<double> commands;  // v_des_x as it changes
+  for (size_t i = 1; i < rows.size(); ++i) {
+    std::stringstream cells(rows[i]);
+    std::string cell;
+    for (size_t c = 0; c <= column; ++c) std::getline(cells, cell, ',');
+    if (commands.empty() || std::stod(cell) != commands.back()) commands.push_back(std::stod(cell));
+  }
+  ASSERT_GE(commands.size(), 4u);
+  EXPECT_EQ(commands[0], 1.2);
+  EXPECT_EQ(commands[1], 1.1);
+  const auto at_09 = std::find(commands.begin(), commands.end(), 0.9);
+  ASSERT_NE(at_09, commands.end());
+  EXPECT_GE(at_09 - commands.begin(), 2);
+  // Tracking on: v_des_x becomes the ramped command, from the robot's speed
+  // toward 0.9 (in thesis mode it would stay 0.9 to the end).
+  EXPECT_NE(at_09 + 1, commands.end());
+}
+
+TEST_F(WindowCli, LeftAndRightTurnA3DRobotsHeading) {
+  start_xvfb(320, 240);
+  start_program({"--window", "--size", "320x240", "--duration", "600"}, "quadruped");
+  key("Left");
+  EXPECT_EQ(wait_for_line("heading ", " deg"), "15");
+  key("Right");
+  key("Right");
+  EXPECT_EQ(wait_for_line("heading ", " deg", 2), "-15");
+  key("ctrl+x");
+  EXPECT_EQ(wait_exit(), 0) << slurp(dir_ / "err.txt");
 }
 
 TEST_F(WindowCli, CtrlTAndCtrlSChangeThePixels) {

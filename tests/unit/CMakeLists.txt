@@ -30,5 +30,5 @@ hopsim_add_test(unit_study LABELS unit study SOURCES
 target_include_directories(unit_study PRIVATE ${PROJECT_SOURCE_DIR}/tests/study)
 hopsim_add_test(unit_window LABELS unit window SOURCES
   window/camera_control_test.cpp window/window_keys_test.cpp window/realtime_pacer_test.cpp
-  window/window_overlay_test.cpp
+  window/window_overlay_test.cpp window/command_keys_test.cpp
   LIBRARIES hopsim_window)

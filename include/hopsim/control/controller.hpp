@@ -5,6 +5,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -25,6 +26,10 @@ struct MotionCommand {
   // the quadruped's stance yaw servo turns the body to it. 0 and 0: the world.
   double heading = 0;    // rad
   double turn_rate = 0;  // rad/s
+
+  // Tracking mode for this command; unset: the robot file's controller.track
+  // (the window's t key sets it during a run).
+  std::optional<bool> track;
 
   double heading_at(double time) const { return heading + turn_rate * time; }
 

@@ -30,10 +30,10 @@ struct VelocityTargets {
 };
 
 // A run's speed loop: the integral between steps. In thesis mode
-// (controller.track false) placement is exactly the command.
+// (controller.track false, or the command's track false) placement is exactly the command.
 class SpeedLoop {
  public:
-  SpeedLoop(const ControllerSpec& gains, double step) : gains_(gains), step_(step) {}
+  SpeedLoop(const ControllerSpec& gains, double step) : gains_(gains), step_(step), was_tracking_(gains.track) {}
   VelocityTargets update(const MotionCommand& command, const Estimate& estimate);
   const Vec2& integral() const { return integral_; }
 
@@ -42,6 +42,7 @@ class SpeedLoop {
   double step_;
   Vec2 integral_ = Vec2::Zero();
   Vec2 ramped_ = Vec2::Zero();  // m/s, the command as it ramps (tracking mode)
+  bool was_tracking_;           // at the last update: a switch on restarts the ramp from the robot's speed
 };
 
 }  // namespace hopsim

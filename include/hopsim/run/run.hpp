@@ -3,6 +3,7 @@
 #pragma once
 
 #include <csignal>
+#include <optional>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -33,8 +34,11 @@ RunOutcome run_simulation(const RobotSpec& spec, const RunRequest& request, Step
                           const volatile std::sig_atomic_t* stop = nullptr);
 // The same, stopping when stop_requested() says so between steps (a signal
 // or an interactive window's quit or restart).
+// live_command, asked before each step (after the schedule), may hand the
+// run a new command (the window's command keys).
 RunOutcome run_simulation(const RobotSpec& spec, const RunRequest& request, StepObserver* extra,
-                          const std::function<bool()>& stop_requested);
+                          const std::function<bool()>& stop_requested,
+                          const std::function<std::optional<MotionCommand>()>& live_command = {});
 
 // Small seeded random spin of the resting start: uniform in +-amplitude
 // (rad/s) about y only for planar robots, about all three axes in 3D.

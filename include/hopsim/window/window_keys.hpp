@@ -1,5 +1,5 @@
 // What each key does in the window: drawstuff's Ctrl keys, then the thesis
-// programs' own keys (r, s) and HopSim's (f, h, i, +, -). Pure: no X.
+// programs' own keys (r, s) and HopSim's (f, h, i, +, -, t, the arrows). Pure: no X.
 #pragma once
 
 #include <string>
@@ -22,7 +22,15 @@ enum class WindowAction {
   ToggleOverlay,       // i: the status lines
   Faster,              // +: twice the real-time factor
   Slower,              // -: half the real-time factor
+  SpeedUp,             // arrow up: the speed command (command_keys)
+  SpeedDown,           // arrow down
+  TurnLeft,            // arrow left: the heading (3D)
+  TurnRight,           // arrow right
+  ToggleTracking,      // t: tracking mode on and off
 };
+
+enum class ArrowKey { Up, Down, Left, Right };
+WindowAction action_for_arrow(ArrowKey arrow);
 
 // `key` is the character the key types (lower case for letters); `ctrl` whether Ctrl is held.
 WindowAction action_for_key(char key, bool ctrl);

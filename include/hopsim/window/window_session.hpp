@@ -18,6 +18,7 @@
 #include "hopsim/render/frame_writer.hpp"
 #include "hopsim/render/renderer.hpp"
 #include "hopsim/window/camera_control.hpp"
+#include "hopsim/window/command_keys.hpp"
 #include "hopsim/window/realtime_pacer.hpp"
 #include "hopsim/window/window_keys.hpp"
 #include "hopsim/window/window_overlay.hpp"
@@ -35,6 +36,8 @@ struct WindowOptions {
   std::string frames_dir = "window_frames";  // where Ctrl-W writes PNG frames
   std::FILE* messages = stdout;   // Ctrl-V's viewpoint, pauses and steps are printed here
   const volatile std::sig_atomic_t* interrupt = nullptr;  // non-zero: stop waiting (a signal came)
+  MotionCommand command;          // the run's command at the start: what the command keys change
+  CommandLimits command_limits;
 };
 
 enum class WindowVerdict { Continue, Restart, Quit };
@@ -60,6 +63,10 @@ class WindowSession {
   // fall (status.fell) until the user restarts or quits. Once it has
   // returned Quit it returns Quit at once.
   WindowVerdict offer(double t, const std::function<Scene()>& scene, const RunStatus& status);
+
+  // The command the keys set since the last call, if any: the run follows it
+  // from its next step. The session only proposes; the run applies.
+  std::optional<MotionCommand> take_command();
 
   // Writes the frames Ctrl-W queued; rethrows the writer's error.
   WindowStats finish();
@@ -102,6 +109,8 @@ class WindowSession {
   double fps_ = 0;               // frames per wall second, measured
   std::unique_ptr<FrameWriter> frame_writer_;  // Ctrl-W, once started
   bool writing_frames_ = false;
+  MotionCommand live_command_;                    // the command as the keys left it
+  std::optional<MotionCommand> pending_command_;  // set by a key, not yet taken by the run
 };
 
 }  // namespace hopsim

@@ -6,8 +6,11 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "hopsim/window/window_keys.hpp"
 
 namespace hopsim {
 
@@ -15,6 +18,7 @@ struct WindowEvent {
   enum class Kind { KeyTyped, ButtonDown, ButtonUp, PointerMoved, CloseRequested, Exposed };
   Kind kind = Kind::Exposed;
   char key = 0;          // KeyTyped: the character typed (0 for keys that type none)
+  std::optional<ArrowKey> arrow;  // KeyTyped: an arrow key (key is then 0)
   bool ctrl = false;     // KeyTyped: Ctrl held
   unsigned button = 0;   // ButtonDown/Up: kLeftButton, kMiddleButton or kRightButton (camera_control)
   int x = 0;             // px, pointer position in the window

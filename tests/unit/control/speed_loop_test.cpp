@@ -109,6 +109,21 @@ TEST(SpeedLoop, AHeadingTurnsTheCommandAndWhatTheLoopLearnt) {
   EXPECT_NEAR(t.placement.y(), 0.5 + loop.integral().x(), 1e-12);
 }
 
+TEST(SpeedLoop, ACommandsOwnTrackFlagOverridesTheFile) {
+  ControllerSpec gains = tracking_gains();
+  gains.track = false;
+  SpeedLoop loop(gains, kStep);
+  MotionCommand command = velocity_command({1.5, 0.0});
+  EXPECT_EQ(loop.update(command, moving_at({0.4, 0})).placement, Vec2(1.2, 0)) << "thesis mode: max_speed";
+  command.track = true;
+  // Switched on: the ramp starts at the robot's speed, the integral at zero.
+  const VelocityTargets t = loop.update(command, moving_at({0.4, 0}));
+  EXPECT_NEAR(t.desired.x(), 0.4 + gains.track_acceleration * kStep, 1e-12);
+  EXPECT_NEAR(loop.integral().x(), gains.track_ki * kStep * gains.track_acceleration * kStep, 1e-12);
+  command.track = false;
+  EXPECT_EQ(loop.update(command, moving_at({0.4, 0})).placement, Vec2(1.2, 0)) << "and off again";
+}
+
 TEST(MotionCommand, HeadingTurnsAtItsRate) {
   MotionCommand command;
   command.heading = 0.5;

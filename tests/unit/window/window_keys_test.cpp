@@ -22,19 +22,28 @@ TEST(WindowKeys, CtrlKeysAreDrawstuffsAndPlainKeysThePrograms) {
       {'h', false, WindowAction::ToggleHelp},    {'i', false, WindowAction::ToggleOverlay},
       {'+', false, WindowAction::Faster},        {'=', false, WindowAction::Faster},
       {'-', false, WindowAction::Slower},
+      {'t', false, WindowAction::ToggleTracking},
       // Without Ctrl, drawstuff's letters are not its commands.
-      {'t', false, WindowAction::None},          {'x', false, WindowAction::None},
+      {'x', false, WindowAction::None},          {'p', false, WindowAction::None},
       {0, false, WindowAction::None},
   };
   for (const KeyCase& c : cases)
     EXPECT_EQ(action_for_key(c.key, c.ctrl), c.action) << (c.ctrl ? "Ctrl-" : "") << c.key;
 }
 
+TEST(WindowKeys, ArrowsDriveTheCommand) {
+  EXPECT_EQ(action_for_arrow(ArrowKey::Up), WindowAction::SpeedUp);
+  EXPECT_EQ(action_for_arrow(ArrowKey::Down), WindowAction::SpeedDown);
+  EXPECT_EQ(action_for_arrow(ArrowKey::Left), WindowAction::TurnLeft);
+  EXPECT_EQ(action_for_arrow(ArrowKey::Right), WindowAction::TurnRight);
+}
+
 TEST(WindowKeys, TheHelpNamesEveryKey) {
   std::string help;
   for (const std::string& line : window_help_lines()) help += line + "\n";
   for (const char* key : {"Ctrl-T", "Ctrl-S", "Ctrl-P", "Ctrl-O", "Ctrl-V", "Ctrl-W", "Ctrl-X", "left drag",
-                          "right drag", "middle drag", "r ", "s ", "f ", "h ", "i ", "+ / -"})
+                          "right drag", "middle drag", "r ", "s ", "f ", "h ", "i ", "+ / -", "up / down",
+                          "left / right", "t "})
     EXPECT_NE(help.find(key), std::string::npos) << key;
 }
 

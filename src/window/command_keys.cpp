@@ -1,0 +1,69 @@
+#include "hopsim/window/command_keys.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "hopsim/io/number_format.hpp"
+
+namespace hopsim {
+
+namespace {
+constexpr double kDegree = std::numbers::pi / 180;
+
+bool tracking_of(const MotionCommand& command, const CommandLimits& limits) {
+  return command.track.value_or(limits.tracking);
+}
+
+double limit_of(bool tracking, const CommandLimits& limits) {
+  return tracking ? limits.track_max_speed : limits.max_speed;
+}
+
+// Rounded to 1/per_unit, so repeated presses read 0.9, not 0.8999999.
+double on_grid(double value, double per_unit) { return std::round(value * per_unit) / per_unit; }
+}  // namespace
+
+std::optional<MotionCommand> command_after(const MotionCommand& command, WindowAction action,
+                                           const CommandLimits& limits) {
+  MotionCommand next = command;
+  const bool velocity_mode = command.mode == MotionCommand::Mode::Velocity;
+  switch (action) {
+    case WindowAction::SpeedUp:
+    case WindowAction::SpeedDown: {
+      if (!velocity_mode) return std::nullopt;
+      const double limit = limit_of(tracking_of(command, limits), limits);
+      const double step = action == WindowAction::SpeedUp ? kSpeedKeyStep : -kSpeedKeyStep;
+      next.velocity.x() = std::clamp(on_grid(command.velocity.x() + step, 1000), -limit, limit);
+      return next;
+    }
+    case WindowAction::TurnLeft:
+    case WindowAction::TurnRight: {
+      if (!velocity_mode || !limits.can_turn) return std::nullopt;
+      const double step = (action == WindowAction::TurnLeft ? kHeadingKeyStep : -kHeadingKeyStep) * kDegree;
+      next.heading = command.heading + step;
+      return next;
+    }
+    case WindowAction::ToggleTracking: {
+      const bool tracking = !tracking_of(command, limits);
+      next.track = tracking;
+      const double limit = limit_of(tracking, limits);
+      next.velocity = next.velocity.cwiseMax(-limit).cwiseMin(limit);
+      return next;
+    }
+    default: return std::nullopt;
+  }
+}
+
+std::string command_change_message(const MotionCommand& command, WindowAction action, const CommandLimits& limits) {
+  switch (action) {
+    case WindowAction::SpeedUp:
+    case WindowAction::SpeedDown: return "speed command " + shortest_decimal(command.velocity.x()) + " m/s";
+    case WindowAction::TurnLeft:
+    case WindowAction::TurnRight:
+      return "heading " + shortest_decimal(on_grid(command.heading / kDegree, 1e6)) + " deg";
+    case WindowAction::ToggleTracking: return tracking_of(command, limits) ? "tracking on" : "tracking off";
+    default: return "";
+  }
+}
+
+}  // namespace hopsim

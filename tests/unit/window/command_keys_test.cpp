@@ -1,0 +1,68 @@
+#include "hopsim/window/command_keys.hpp"
+
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+namespace hopsim {
+namespace {
+
+constexpr CommandLimits kLimits{1.2, 1.5, false, true};  // thesis mode, 3D
+
+MotionCommand forward(double speed) {
+  MotionCommand command;
+  command.velocity = {speed, 0};
+  return command;
+}
+
+TEST(CommandKeys, UpAndDownStepTheSpeedWithinTheLimitInForce) {
+  EXPECT_EQ(command_after(forward(0.6), WindowAction::SpeedUp, kLimits)->velocity, Vec2(0.7, 0));
+  EXPECT_EQ(command_after(forward(0.6), WindowAction::SpeedDown, kLimits)->velocity, Vec2(0.5, 0));
+  EXPECT_EQ(command_after(forward(1.2), WindowAction::SpeedUp, kLimits)->velocity.x(), 1.2) << "max_speed";
+  EXPECT_EQ(command_after(forward(-1.2), WindowAction::SpeedDown, kLimits)->velocity.x(), -1.2);
+  EXPECT_EQ(command_after(forward(0.0), WindowAction::SpeedDown, kLimits)->velocity.x(), -0.1) << "backwards too";
+  MotionCommand tracked = forward(1.2);
+  tracked.track = true;
+  EXPECT_EQ(command_after(tracked, WindowAction::SpeedUp, kLimits)->velocity.x(), 1.3) << "track_max_speed";
+  // Ten presses down from 1.0 read 0.0 exactly: the steps stay on a 1 mm/s grid.
+  MotionCommand c = forward(1.0);
+  for (int i = 0; i < 10; ++i) c = *command_after(c, WindowAction::SpeedDown, kLimits);
+  EXPECT_EQ(c.velocity.x(), 0.0);
+  EXPECT_EQ(command_change_message(*command_after(forward(1.0), WindowAction::SpeedDown, kLimits),
+                                   WindowAction::SpeedDown, kLimits),
+            "speed command 0.9 m/s");
+}
+
+TEST(CommandKeys, LeftAndRightTurnTheHeadingOfA3DRobotOnly) {
+  const MotionCommand left = *command_after(forward(0.5), WindowAction::TurnLeft, kLimits);
+  EXPECT_DOUBLE_EQ(left.heading, 15 * std::numbers::pi / 180);
+  EXPECT_EQ(left.velocity, Vec2(0.5, 0)) << "the speed stays, along the new heading";
+  EXPECT_EQ(command_change_message(left, WindowAction::TurnLeft, kLimits), "heading 15 deg");
+  EXPECT_DOUBLE_EQ(command_after(forward(0.5), WindowAction::TurnRight, kLimits)->heading, -15 * std::numbers::pi / 180);
+  CommandLimits planar = kLimits;
+  planar.can_turn = false;
+  EXPECT_FALSE(command_after(forward(0.5), WindowAction::TurnLeft, planar));
+  MotionCommand target;
+  target.mode = MotionCommand::Mode::Target;
+  EXPECT_FALSE(command_after(target, WindowAction::TurnLeft, kLimits)) << "a target sets its own direction";
+  EXPECT_FALSE(command_after(target, WindowAction::SpeedUp, kLimits));
+}
+
+TEST(CommandKeys, TTogglesTrackingAndTheLimitWithIt) {
+  MotionCommand on = *command_after(forward(1.0), WindowAction::ToggleTracking, kLimits);
+  EXPECT_EQ(on.track, true);
+  EXPECT_EQ(command_change_message(on, WindowAction::ToggleTracking, kLimits), "tracking on");
+  on.velocity = {1.5, 0};
+  const MotionCommand off = *command_after(on, WindowAction::ToggleTracking, kLimits);
+  EXPECT_EQ(off.track, false);
+  EXPECT_EQ(off.velocity, Vec2(1.2, 0)) << "clamped to max_speed";
+  EXPECT_EQ(command_change_message(off, WindowAction::ToggleTracking, kLimits), "tracking off");
+  CommandLimits tracking_file = kLimits;
+  tracking_file.tracking = true;
+  EXPECT_EQ(command_after(forward(0.5), WindowAction::ToggleTracking, tracking_file)->track, false)
+      << "from the robot file's mode";
+  EXPECT_FALSE(command_after(forward(0.5), WindowAction::Faster, kLimits)) << "not a command key";
+}
+
+}  // namespace
+}  // namespace hopsim
