@@ -38,7 +38,7 @@ class SpeedLoop {
   const Vec2& integral() const { return integral_; }
 
  private:
-  const ControllerSpec& gains_;
+  ControllerSpec gains_;  // a copy: a loop never outlives what it was built from
   double step_;
   Vec2 integral_ = Vec2::Zero();
   Vec2 ramped_ = Vec2::Zero();  // m/s, the command as it ramps (tracking mode)
