@@ -125,11 +125,10 @@ std::string show(double v) {
 MotionCommand motion_command(const Options& o, const RobotSpec& spec) {
   MotionCommand command;
   const double v_max = spec.controller.speed_limit();
-  const char* limit_key = spec.controller.track ? "controller.track_max_speed" : "controller.max_speed";
   auto check_speed = [&](const char* option, double v) {
     if (!std::isfinite(v) || std::abs(v) > v_max)
       throw InputError(std::string(option) + " " + show(v) + ": must be within [-" + show(v_max) + ", " + show(v_max) +
-                       "] m/s (" + limit_key + " of " + spec.source + ")");
+                       "] m/s (" + spec.controller.speed_limit_key() + " of " + spec.source + ")");
   };
   for (const auto& [option, value, limit] : {std::tuple{"--heading", o.heading_deg, 360.0},
                                              std::tuple{"--turn-rate", o.turn_rate_deg_s, 90.0}}) {

@@ -22,7 +22,7 @@ VelocityTargets SpeedLoop::update(const MotionCommand& command, const Estimate& 
   const double heading = command.heading_at(estimate.time);
   const bool tracking = command.track.value_or(gains_.track);
   const Vec2 commanded =
-      command.desired_velocity(estimate.position, tracking ? gains_.track_max_speed : gains_.max_speed);
+      command.desired_velocity(estimate.position, gains_.speed_limit(tracking));
   VelocityTargets targets;
   targets.desired = rotate_about_z(commanded, heading);
   targets.placement = targets.desired;

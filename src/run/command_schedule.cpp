@@ -45,8 +45,7 @@ TimedCommand read_entry(const toml::table& entry, const std::string& where, cons
   timed.at_s = read_number(*at_node, at, origin);
 
   const double limit = spec.controller.speed_limit();
-  const std::string limit_note = std::string(spec.controller.track ? "controller.track_max_speed" : "controller.max_speed") +
-                                 " of " + spec.source;
+  const std::string limit_note = std::string(spec.controller.speed_limit_key()) + " of " + spec.source;
   const auto check_speed = [&](const KeyRule& rule, double v) {
     if (std::abs(v) > limit)
       origin.fail(rule.key, "must be within [-" + message_decimal(limit) + ", " + message_decimal(limit) + "] m/s (" +

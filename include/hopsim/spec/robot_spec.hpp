@@ -62,8 +62,11 @@ struct ControllerSpec {
   double track_max_speed = 0;      // m/s, |v_des| limit in tracking mode
   double track_acceleration = 0;   // m/s^2, how fast the followed command moves to a new one
 
-  // The command limit in force: max_speed, or track_max_speed when tracking.
-  double speed_limit() const { return track ? track_max_speed : max_speed; }
+  // The command limit in force: max_speed, or track_max_speed when tracking;
+  // and its key, for messages.
+  double speed_limit(bool tracking) const { return tracking ? track_max_speed : max_speed; }
+  double speed_limit() const { return speed_limit(track); }
+  const char* speed_limit_key() const { return track ? "controller.track_max_speed" : "controller.max_speed"; }
 };
 
 struct EstimatorSpec {
