@@ -16,10 +16,12 @@
 #include <numbers>
 #include <optional>
 #include <sstream>
+#include <string_view>
 #include <tuple>
 
 #include "hopsim/io/atomic_file.hpp"
 #include "hopsim/io/data_paths.hpp"
+#include "hopsim/io/number_format.hpp"
 #include "hopsim/core/errors.hpp"
 #include "hopsim/io/toml_schema.hpp"
 #include "hopsim/model/ode_runtime.hpp"
@@ -52,6 +54,7 @@ struct Options {
   std::string commands_path;
   std::vector<double> velocity;
   std::vector<double> target;
+  std::vector<std::string> waypoints;  // "X,Y" each
   std::vector<std::string> sets;
   std::string csv_path;
   std::string summary_json_path;
@@ -122,6 +125,16 @@ std::string show(double v) {
   return out.str();
 }
 
+// "X,Y" as two finite numbers, nothing else.
+std::optional<Vec2> parse_point(const std::string& text) {
+  const size_t comma = text.find(',');
+  if (comma == std::string::npos) return std::nullopt;
+  const std::optional<double> x = parse_finite_decimal(std::string_view(text).substr(0, comma)),
+                              y = parse_finite_decimal(std::string_view(text).substr(comma + 1));
+  if (!x || !y) return std::nullopt;
+  return Vec2(*x, *y);
+}
+
 MotionCommand motion_command(const Options& o, const RobotSpec& spec) {
   MotionCommand command;
   const double v_max = spec.controller.speed_limit();
@@ -130,17 +143,36 @@ MotionCommand motion_command(const Options& o, const RobotSpec& spec) {
       throw InputError(std::string(option) + " " + show(v) + ": must be within [-" + show(v_max) + ", " + show(v_max) +
                        "] m/s (" + spec.controller.speed_limit_key() + " of " + spec.source + ")");
   };
+  const double turn_limit = spec.controller.turn_rate_limit_deg_s;
   for (const auto& [option, value, limit] : {std::tuple{"--heading", o.heading_deg, 360.0},
-                                             std::tuple{"--turn-rate", o.turn_rate_deg_s, 90.0}}) {
+                                             std::tuple{"--turn-rate", o.turn_rate_deg_s, turn_limit}}) {
     if (!value) continue;
     if (spec.dim != 3) throw InputError(std::string(option) + ": only for 3D robots");
     if (!o.target.empty()) throw InputError(std::string(option) + ": not with --target (a target sets the direction)");
+    if (!o.waypoints.empty()) throw InputError(std::string(option) + ": not with --waypoint (a path sets the direction)");
     if (!std::isfinite(*value) || std::abs(*value) > limit)
       throw InputError(std::string(option) + " " + show(*value) + ": must be within [-" + show(limit) + ", " +
-                       show(limit) + "] " + (limit == 360.0 ? "deg" : "deg/s"));
+                       show(limit) + "] " +
+                       (limit == 360.0 ? "deg" : "deg/s (controller.turn_rate_limit_deg_s of " + spec.source + ")"));
   }
   command.heading = o.heading_deg.value_or(0) * std::numbers::pi / 180;
   command.turn_rate = o.turn_rate_deg_s.value_or(0) * std::numbers::pi / 180;
+  if (!o.waypoints.empty()) {
+    if (spec.dim != 3) throw InputError("--waypoint: only for 3D robots");
+    if (!o.target.empty()) throw InputError("--waypoint: not with --target (a target is a path of one point)");
+    if (!o.velocity.empty()) throw InputError("--waypoint: not with --velocity (give the path's speed with --speed)");
+    command.mode = MotionCommand::Mode::Path;
+    for (const std::string& text : o.waypoints) {
+      const std::optional<Vec2> point = parse_point(text);
+      if (!point) throw InputError("--waypoint " + text + ": expected X,Y in m (two finite numbers)");
+      command.waypoints.push_back(*point);
+    }
+    command.path_speed = o.speed.value_or(std::min(spec.controller.max_speed, v_max));
+    if (!std::isfinite(command.path_speed) || command.path_speed < 0 || command.path_speed > v_max)
+      throw InputError("--speed " + show(command.path_speed) + ": a path's speed must be within [0, " + show(v_max) +
+                       "] m/s (" + spec.controller.speed_limit_key() + " of " + spec.source + ")");
+    return command;
+  }
   if (!o.target.empty()) {
     if (o.speed || !o.velocity.empty()) throw InputError("--target: give either --target or --speed/--velocity, not both");
     if (o.target.size() != 2 || !std::isfinite(o.target[0]) || !std::isfinite(o.target[1]))
@@ -432,11 +464,15 @@ int run_robot_program(const std::string& name, int argc, char** argv) {
   app.add_option("--heading", o.heading_deg,
                  "3D: direction of travel in degrees from +x (the speed or velocity is given along it; "
                  "the quadruped turns its body to it)");
-  app.add_option("--turn-rate", o.turn_rate_deg_s, "3D: the heading turns at this many degrees per second");
+  app.add_option("--turn-rate", o.turn_rate_deg_s,
+                 "3D: the heading turns at this many degrees per second (at most the file's controller.turn_rate_limit_deg_s)");
   app.add_option("--commands", o.commands_path,
-                 "timed commands FILE.toml: [[command]] tables with at_s and speed or velocity = [vx, vy] "
-                 "(the command options run until the first)");
+                 "timed commands FILE.toml: [[command]] tables with at_s and speed, velocity = [vx, vy] or "
+                 "waypoints = [[x, y], ...]; 3D: heading_deg, turn_rate_deg_s; track (the command options run until the first)");
   app.add_option("--target", o.target, "run to the point X,Y (m) instead of at a speed")->delimiter(',')->expected(2);
+  app.add_option("--waypoint", o.waypoints,
+                 "3D: run through the point X,Y (m) at --speed; repeat for a path in order; the robot stops on the last")
+      ->take_all();
   app.add_option("--set", o.sets, "override a robot-file key, KEY=VALUE (repeatable), e.g. controller.ks=2600")
       ->take_all();
   app.add_option("--csv", o.csv_path, "write per-step telemetry to this CSV file (columns: --list-columns)");

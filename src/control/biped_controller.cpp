@@ -21,7 +21,7 @@ ControllerOutput BipedController::update(const Estimate& e) {
   ControllerTrace& trace = output.trace;
   trace.leg_state = legs_.state_number();
   const VelocityTargets targets = speed_loop_.update(command_, e);
-  trace.velocity_desired = targets.desired;
+  SpeedLoop::trace(targets, trace);
   const double v = e.velocity[0], v_des = targets.placement[0];
   LegCommand& out = output.command.legs[active];
   if (legs_.active_in_stance()) {

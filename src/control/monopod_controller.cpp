@@ -15,7 +15,7 @@ ControllerOutput MonopodController::update(const Estimate& e) {
   ControllerOutput output;
   ControllerTrace& trace = output.trace;
   const VelocityTargets targets = speed_loop_.update(command_, e);
-  trace.velocity_desired = targets.desired;
+  SpeedLoop::trace(targets, trace);
 
   // In 3D the laws run in the heading frame, where the hip axes point: the
   // monopod cannot servo yaw, and world-frame placement on a yawed body

@@ -58,13 +58,15 @@ ControllerOutput QuadrupedController::update(const Estimate& e) {
   ControllerOutput output;
   output.trace.leg_state = machine_.state_number();
   const VelocityTargets targets = speed_loop_.update(command_, e);
-  output.trace.velocity_desired = targets.desired;
+  SpeedLoop::trace(targets, output.trace);
   // Laws run in the heading frame: the feet go where the body faces.
   Frame f;
   const double yaw = spec_.dim == 3 ? e.angles.yaw : 0.0;
   f.velocity = rotate_about_z(e.velocity.head<2>(), -yaw);
   f.velocity_desired = rotate_about_z(targets.placement, -yaw);
   f.max_angle = spec_.leg.angle_limit_deg * std::numbers::pi / 180;
+  f.heading_desired = targets.frame.heading;
+  f.turn_rate_desired = targets.frame.turn_rate;
   if (machine_.active_in_stance())
     stand(e, f, active, output);
   else
@@ -140,8 +142,8 @@ void QuadrupedController::stand(const Estimate& e, const Frame& f, const Virtual
     // minus the yaw the shared attitude forces of an off-centre group make
     // (the feed-forward bound needs; zero for a trot pair, centred on the body).
     // The body turns to the commanded heading at its turn rate (0 and 0: the thesis's yaw hold).
-    const double moment = yaw_servo_moment(e.angles.yaw - command_.heading_at(e.time),
-                                           e.angle_rates.z() - command_.turn_rate, gains.yaw_kp, gains.yaw_kd) -
+    const double moment = yaw_servo_moment(e.angles.yaw - f.heading_desired, e.angle_rates.z() - f.turn_rate_desired,
+                                           gains.yaw_kp, gains.yaw_kd) -
                           yaw_moment_of_hip_torques({group.hips.data(), n}, {torque.data(), n}, r);
     const std::array<AxisPair, kMaxLegs> couple = yaw_couple_hip_torques(moment, {group.hip_offsets.data(), n}, r);
     for (size_t i = 0; i < n; ++i)

@@ -19,11 +19,11 @@ Vec2 ramp_toward(const Vec2& from, const Vec2& to, double max_change) {
 VelocityTargets SpeedLoop::update(const MotionCommand& command, const Estimate& estimate) {
   // Ramp and integral run in the command's frame, so a turn of the heading
   // turns what the loop has learnt with it and is not slowed by the ramp.
-  const double heading = command.heading_at(estimate.time);
   const bool tracking = command.track.value_or(gains_.track);
-  const Vec2 commanded =
-      command.desired_velocity(estimate.position, gains_.speed_limit(tracking));
   VelocityTargets targets;
+  targets.frame = guidance_.update(command, estimate.position, estimate.time, gains_.speed_limit(tracking));
+  const double heading = targets.frame.heading;
+  const Vec2& commanded = targets.frame.velocity;
   targets.desired = rotate_about_z(commanded, heading);
   targets.placement = targets.desired;
   if (tracking && !was_tracking_) {
@@ -40,6 +40,13 @@ VelocityTargets SpeedLoop::update(const MotionCommand& command, const Estimate& 
   targets.desired = rotate_about_z(ramped_, heading);
   targets.placement = rotate_about_z(ramped_ + integral_, heading);
   return targets;
+}
+
+void SpeedLoop::trace(const VelocityTargets& targets, ControllerTrace& trace) {
+  trace.velocity_desired = targets.desired;
+  trace.heading_desired = targets.frame.heading;
+  trace.waypoint = targets.frame.waypoint;
+  trace.cross_track = targets.frame.cross_track;
 }
 
 }  // namespace hopsim

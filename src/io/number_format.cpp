@@ -1,5 +1,6 @@
 #include "hopsim/io/number_format.hpp"
 
+#include <cmath>
 #include <cstdio>
 
 namespace hopsim {
@@ -22,6 +23,14 @@ std::string significant_decimal(double value, int digits) {
   std::string out(static_cast<size_t>(length), '\0');
   std::snprintf(out.data(), out.size() + 1, "%.*g", digits, value);
   return out;
+}
+
+std::optional<double> parse_finite_decimal(std::string_view text) {
+  double value = 0;
+  const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (text.empty() || result.ec != std::errc() || result.ptr != text.data() + text.size() || !std::isfinite(value))
+    return std::nullopt;
+  return value;
 }
 
 }  // namespace hopsim

@@ -1,6 +1,8 @@
 #include "hopsim/run/command_schedule.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <sstream>
 
 #include "hopsim/core/errors.hpp"
@@ -14,16 +16,22 @@ namespace {
 using enum ValueType;
 
 const TomlSchema& file_schema() {
-  static const TomlSchema schema({{"command", Section, "", "[[command]] tables: at_s and one of speed, velocity"}});
+  static const TomlSchema schema(
+      {{"command", Section, "", "[[command]] tables: at_s and what changes (speed, velocity, heading_deg, turn_rate_deg_s, waypoints, track)"}});
   return schema;
 }
 
-// One entry's keys; the speed limit is the robot's, so it is checked apart.
+// One entry's keys; the speed and turn-rate limits are the robot's, so they are checked apart.
 const TomlSchema& entry_schema() {
   static const TomlSchema schema({
       {"at_s", Number, "s", "when the command starts", non_negative(), closed(0, 1e6)},
-      {"speed", Number, "m/s", "forward speed command (along +x)"},
-      {"velocity", Vector, "m/s", "3D only: velocity command (vx, vy)", any_finite(), {}, {}, 2},
+      {"speed", Number, "m/s", "speed command: forward (along the heading), or along a path"},
+      {"velocity", Vector, "m/s", "3D only: velocity command (vx, vy) in the heading's frame", any_finite(), {}, {}, 2},
+      {"heading_deg", Number, "deg", "3D only: direction of travel from +x", closed(-360, 360), {}},
+      {"turn_rate_deg_s", Number, "deg/s", "3D only: the heading turns at this rate"},
+      {"waypoints", VectorList, "m", "3D only: a path [[x, y], ...] run at speed, stopping on the last", any_finite(),
+       {}, {}, 2},
+      {"track", Boolean, "", "tracking mode on or off from here (default: the robot file's controller.track)"},
   });
   return schema;
 }
@@ -39,34 +47,77 @@ TimedCommand read_entry(const toml::table& entry, const std::string& where, cons
                         const ValueOrigin& origin) {
   entry_schema().check_known_keys(entry, origin, " in " + where);
   TimedCommand timed;
+  MotionCommand& command = timed.command;
   const KeyRule at = entry_rule("at_s", where);
   const toml::node* at_node = entry.get("at_s");
   if (!at_node) origin.fail(at.key, "missing (expected " + at.describe_allowed() + ")");
   timed.at_s = read_number(*at_node, at, origin);
 
-  const double limit = spec.controller.speed_limit();
-  const std::string limit_note = std::string(spec.controller.speed_limit_key()) + " of " + spec.source;
-  const auto check_speed = [&](const KeyRule& rule, double v) {
-    if (std::abs(v) > limit)
-      origin.fail(rule.key, "must be within [-" + message_decimal(limit) + ", " + message_decimal(limit) + "] m/s (" +
+  if (const toml::node* track = entry.get("track")) command.track = read_boolean(*track, entry_rule("track", where), origin);
+  const bool tracking = command.track.value_or(spec.controller.track);
+  const double limit = spec.controller.speed_limit(tracking);
+  const std::string limit_note =
+      std::string(tracking ? "controller.track_max_speed" : "controller.max_speed") + " of " + spec.source;
+  const auto check_speed = [&](const KeyRule& rule, double v, double lowest) {
+    if (v < lowest || std::abs(v) > limit)
+      origin.fail(rule.key, "must be within [" + message_decimal(lowest) + ", " + message_decimal(limit) + "] m/s (" +
                                 limit_note + "), got " + message_decimal(v));
+  };
+  const auto only_3d = [&](const char* key) {
+    if (spec.dim != 3) origin.fail(where + "." + key, "only for 3D robots");
   };
   const toml::node* speed = entry.get("speed");
   const toml::node* velocity = entry.get("velocity");
-  if (!speed && !velocity) origin.fail(where, "give speed or velocity besides at_s");
+  const toml::node* waypoints = entry.get("waypoints");
+  const toml::node* heading = entry.get("heading_deg");
+  const toml::node* turn_rate = entry.get("turn_rate_deg_s");
+  if (!speed && !velocity && !waypoints)
+    origin.fail(where, "give speed, velocity or waypoints besides at_s");
   if (speed && velocity) origin.fail(where, "give either speed or velocity, not both");
+  if (waypoints) {
+    only_3d("waypoints");
+    if (velocity) origin.fail(where, "give either waypoints or velocity, not both (a path's speed is speed)");
+    if (heading || turn_rate) origin.fail(where, "a path sets its own heading: no heading_deg or turn_rate_deg_s with waypoints");
+    command.mode = MotionCommand::Mode::Path;
+    for (const auto& point : read_vector_list(*waypoints, entry_rule("waypoints", where), origin))
+      command.waypoints.emplace_back(point[0], point[1]);
+    command.path_speed = std::min(spec.controller.max_speed, limit);
+    if (speed) {
+      const KeyRule rule = entry_rule("speed", where);
+      command.path_speed = read_number(*speed, rule, origin);
+      check_speed(rule, command.path_speed, 0);
+    }
+    return timed;
+  }
   if (speed) {
     const KeyRule rule = entry_rule("speed", where);
     const double v = read_number(*speed, rule, origin);
-    check_speed(rule, v);
-    timed.command.velocity = {v, 0};
+    check_speed(rule, v, -limit);
+    command.velocity = {v, 0};
   } else {
     const KeyRule rule = entry_rule("velocity", where);
     if (spec.dim != 3) origin.fail(rule.key, "only for 3D robots (use speed in 2D)");
     const std::vector<double> v = read_vector(*velocity, rule, origin);
-    check_speed(rule, v[0]);
-    check_speed(rule, v[1]);
-    timed.command.velocity = {v[0], v[1]};
+    check_speed(rule, v[0], -limit);
+    check_speed(rule, v[1], -limit);
+    command.velocity = {v[0], v[1]};
+  }
+  if (heading) {
+    only_3d("heading_deg");
+    command.heading = read_number(*heading, entry_rule("heading_deg", where), origin) * std::numbers::pi / 180;
+  }
+  if (turn_rate) {
+    only_3d("turn_rate_deg_s");
+    const KeyRule rule = entry_rule("turn_rate_deg_s", where);
+    const double rate = read_number(*turn_rate, rule, origin);
+    const double rate_limit = spec.controller.turn_rate_limit_deg_s;
+    if (std::abs(rate) > rate_limit)
+      origin.fail(rule.key, "must be within [-" + message_decimal(rate_limit) + ", " + message_decimal(rate_limit) +
+                                "] deg/s (controller.turn_rate_limit_deg_s of " + spec.source + "), got " +
+                                message_decimal(rate));
+    // The heading turns from the entry's start: heading(t) = heading + rate (t - at_s).
+    command.turn_rate = rate * std::numbers::pi / 180;
+    command.heading -= command.turn_rate * timed.at_s;
   }
   return timed;
 }
@@ -80,7 +131,7 @@ CommandSchedule parse_command_schedule(const std::string& toml_text, const std::
   const toml::node* list_node = root.get("command");
   const toml::array* list = list_node ? list_node->as_array() : nullptr;
   if (!list || list->empty() || !list->is_array_of_tables())
-    origin.fail("command", "expected [[command]] tables, each with at_s and one of speed, velocity");
+    origin.fail("command", "expected [[command]] tables, each with at_s and speed, velocity or waypoints");
   CommandSchedule schedule;
   for (size_t i = 0; i < list->size(); ++i) {
     const std::string where = "command[" + std::to_string(i + 1) + "]";

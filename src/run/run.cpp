@@ -2,8 +2,12 @@
 
 #include <chrono>
 #include <cmath>
+#include <initializer_list>
+#include <optional>
 #include <random>
+#include <vector>
 
+#include "hopsim/run/command_statistics.hpp"
 #include "hopsim/run/run_statistics.hpp"
 
 namespace hopsim {
@@ -12,16 +16,33 @@ namespace {
 
 class Fanout final : public StepObserver {
  public:
-  Fanout(StepObserver& first, StepObserver* second) : first_(first), second_(second) {}
+  explicit Fanout(std::initializer_list<StepObserver*> observers) : observers_(observers) {}
   void on_step(const Simulation& sim) override {
-    first_.on_step(sim);
-    if (second_) second_->on_step(sim);
+    for (StepObserver* observer : observers_)
+      if (observer) observer->on_step(sim);
   }
 
  private:
-  StepObserver& first_;
-  StepObserver* second_;
+  std::vector<StepObserver*> observers_;
 };
+
+// Whether any command of the request runs in tracking mode.
+bool tracks(const RobotSpec& spec, const RunRequest& request) {
+  bool any = request.command.track.value_or(spec.controller.track);
+  for (const TimedCommand& timed : request.schedule) any = any || timed.command.track.value_or(spec.controller.track);
+  return any;
+}
+
+// Every waypoint of the request's paths, in order.
+std::vector<Vec2> all_waypoints(const RunRequest& request) {
+  std::vector<Vec2> points;
+  const auto add = [&](const MotionCommand& c) {
+    if (c.mode == MotionCommand::Mode::Path) points.insert(points.end(), c.waypoints.begin(), c.waypoints.end());
+  };
+  add(request.command);
+  for (const TimedCommand& timed : request.schedule) add(timed.command);
+  return points;
+}
 
 // Uniform in [-1, 1) from 53 random bits: the same on every platform.
 double symmetric_unit(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53 * 2 - 1; }
@@ -39,7 +60,12 @@ RunOutcome run_simulation(const RobotSpec& spec, const RunRequest& request, Step
                           const std::function<std::optional<MotionCommand>()>& live_command) {
   Simulation sim(spec, request.command, request.initial, request.gait);
   RunStatistics statistics(request.duration_s / 2, spec.leg_count());
-  Fanout observers(statistics, extra);
+  const bool tracking = tracks(spec, request);
+  std::vector<Vec2> waypoints = all_waypoints(request);
+  std::optional<CommandStatistics> command_statistics;
+  if (tracking || !waypoints.empty())
+    command_statistics.emplace(request.duration_s / 2, tracking, std::move(waypoints));
+  Fanout observers({&statistics, command_statistics ? &*command_statistics : nullptr, extra});
   const long total_steps = std::lround(request.duration_s / spec.sim.step);
   RunOutcome outcome;
   const auto start = std::chrono::steady_clock::now();
@@ -68,6 +94,7 @@ RunOutcome run_simulation(const RobotSpec& spec, const RunRequest& request, Step
   report.controller_counts = sim.controller().summary_counts();
   report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   outcome.summary = make_summary(report);
+  if (command_statistics) command_statistics->add_to(outcome.summary);
   outcome.simulated_s = sim.time();
   return outcome;
 }

@@ -8,6 +8,7 @@
 
 #include "hopsim/core/errors.hpp"
 #include "hopsim/io/number_format.hpp"
+#include "hopsim/run/command_statistics.hpp"
 
 namespace hopsim {
 
@@ -56,6 +57,16 @@ std::vector<TelemetryColumn> telemetry_columns(int leg_count) {
   }
   add(c, "leg_state", "", "leg-state machine state (1-4; 0 for the monopod)",
       [](const StepView& v) { return static_cast<double>(v.trace.leg_state); });
+  add(c, "heading_des", "rad", "the command's heading (the quadruped's body turns to it)",
+      [](const StepView& v) { return v.trace.heading_desired; });
+  add(c, "speed_des", "m/s", "desired speed |v_des|", [](const StepView& v) { return v.trace.velocity_desired.norm(); });
+  add(c, "speed_error", "m/s", "body velocity minus v_des along v_des (positive: too fast)", [](const StepView& v) {
+    return speed_error_along(v.estimate.velocity.head<2>(), v.trace.velocity_desired, v.trace.heading_desired);
+  });
+  add(c, "waypoint", "", "index of the waypoint a path runs to (from 0; -1 without a path or once on its last point)",
+      [](const StepView& v) { return static_cast<double>(v.trace.waypoint); });
+  add(c, "cross_track", "m", "distance off the path's segment, left positive (0 without a path)",
+      [](const StepView& v) { return v.trace.cross_track; });
   for (int i = 0; i < leg_count; ++i) {
     std::string leg = "leg" + std::to_string(i + 1);
     std::string slider = "slider" + std::to_string(i + 1);

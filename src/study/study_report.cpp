@@ -34,9 +34,8 @@ struct RowView {
 
 // A cell's number with so many decimals; "-" for an empty cell or one that is not a finite number.
 std::string fixed(const std::string& text, int decimals) {
-  double v = 0;
-  const auto result = std::from_chars(text.data(), text.data() + text.size(), v);
-  return result.ec == std::errc() && std::isfinite(v) ? fixed_decimal(v, decimals) : "-";
+  const std::optional<double> v = parse_finite_decimal(text);
+  return v ? fixed_decimal(*v, decimals) : "-";
 }
 
 std::string parameter_label(const std::string& key) {

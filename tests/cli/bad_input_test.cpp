@@ -40,7 +40,7 @@ TEST_F(BadInput, EveryRobotProgramRejectsBadOptions) {
     std::ofstream(dir_ / "cmds.toml") << "[[command]]\nat_s = 2\nspeed = 99\n";
     expect_rejected("--commands cmds.toml", "cmds.toml: command[1].speed: must be within", program);
     std::ofstream(dir_ / "cmds.toml") << "[[command]]\nat_s = 2\n";
-    expect_rejected("--commands cmds.toml", "cmds.toml: command[1]: give speed or velocity", program);
+    expect_rejected("--commands cmds.toml", "cmds.toml: command[1]: give speed, velocity or waypoints", program);
     fs::remove(dir_ / "cmds.toml");
   }
   expect_rejected("--gait gallop", "--gait", "quadruped");

@@ -45,7 +45,13 @@ TEST_F(MonopodCli, RejectsBadOptionsBeforeWritingAnything) {
   expect_rejected("--track --speed 1.5", "--speed 1.5: must be within [-1, 1] m/s (controller.track_max_speed of");
   expect_rejected("--heading 90", "--heading: only for 3D robots");
   expect_rejected("--dim 3 --heading 400", "--heading 400: must be within [-360, 360] deg");
-  expect_rejected("--dim 3 --turn-rate -91", "--turn-rate -91: must be within [-90, 90] deg/s");
+  expect_rejected("--dim 3 --turn-rate -31",
+                  "--turn-rate -31: must be within [-30, 30] deg/s (controller.turn_rate_limit_deg_s of");
+  expect_rejected("--waypoint 1,1", "--waypoint: only for 3D robots");
+  expect_rejected("--dim 3 --waypoint 1,x", "--waypoint 1,x: expected X,Y in m (two finite numbers)");
+  expect_rejected("--dim 3 --waypoint 1,1 --target 1,1", "--waypoint: not with --target");
+  expect_rejected("--dim 3 --waypoint 1,1 --heading 10", "--heading: not with --waypoint");
+  expect_rejected("--dim 3 --waypoint 1,1 --speed -0.5", "--speed -0.5: a path's speed must be within [0, 1.2] m/s");
   expect_rejected("--dim 3 --target 1,1 --turn-rate 10", "--turn-rate: not with --target");
   expect_rejected("--set controller.track=1", "controller.track: must be true or false, got an integer");
 }

@@ -16,21 +16,24 @@ namespace hopsim {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180;
-constexpr double kDuration = 30;  // s
+constexpr double kDuration = 30;     // s
+constexpr double kTravelWindow = 3;  // s
 
-// Yaw at mid-run and at the end, and the body's way over the last second.
+// Yaw at mid-run and at the end, and the body's way over the last 3 s
+// (about six trot strides: one stride's sideways sway is not the direction
+// of travel; over 1 s it swung the trot's by up to 5.8 deg).
 class HeadingWatcher final : public StepObserver {
  public:
   void on_step(const Simulation& sim) override {
     const Estimate& e = sim.estimate();
     if (e.time <= kDuration / 2) yaw_mid = e.angles.yaw, t_mid = e.time;
-    if (e.time <= kDuration - 1) start_of_last_second = e.position.head<2>(), t_last = e.time;
+    if (e.time <= kDuration - kTravelWindow) start_of_travel = e.position.head<2>(), t_last = e.time;
     yaw_end = e.angles.yaw, t_end = e.time;
     end = e.position.head<2>();
   }
-  double travel_direction() const { return std::atan2(end.y() - start_of_last_second.y(), end.x() - start_of_last_second.x()); }
+  double travel_direction() const { return std::atan2(end.y() - start_of_travel.y(), end.x() - start_of_travel.x()); }
   double yaw_mid = 0, t_mid = 0, yaw_end = 0, t_end = 0, t_last = 0;
-  Vec2 start_of_last_second = Vec2::Zero(), end = Vec2::Zero();
+  Vec2 start_of_travel = Vec2::Zero(), end = Vec2::Zero();
 };
 
 double wrapped(double angle) { return std::remainder(angle, 2 * std::numbers::pi); }

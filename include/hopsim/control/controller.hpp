@@ -15,15 +15,21 @@
 
 namespace hopsim {
 
-// What the robot is asked to do: run at a velocity, or go to a point.
+// What the robot is asked to do: run at a velocity, go to a point (the
+// thesis's position servo), or run a path of waypoints (3D).
 struct MotionCommand {
-  enum class Mode { Velocity, Target };
+  enum class Mode { Velocity, Target, Path };
   Mode mode = Mode::Velocity;
   Vec2 velocity = Vec2::Zero();  // m/s, (x, y), limited to the robot's max speed
   Vec2 target = Vec2::Zero();    // m, (x, y) world position
+  // Path: through these points (m, world) in order at path_speed, stopping
+  // on the last (control/command_guidance.hpp).
+  std::vector<Vec2> waypoints;
+  double path_speed = 0;  // m/s
   // 3D, velocity mode: the frame the velocity is given in turns, heading(t) =
   // heading + turn_rate t from the world's x axis (x along the heading), and
   // the quadruped's stance yaw servo turns the body to it. 0 and 0: the world.
+  // The frame follows at most controller.turn_rate_limit_deg_s.
   double heading = 0;    // rad
   double turn_rate = 0;  // rad/s
 

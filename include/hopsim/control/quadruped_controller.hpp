@@ -49,6 +49,7 @@ class QuadrupedController final : public Controller {
   struct Frame {
     Vec2 velocity = Vec2::Zero(), velocity_desired = Vec2::Zero();  // m/s, heading frame (x forward)
     double max_angle = 0;                 // rad, hip stops
+    double heading_desired = 0, turn_rate_desired = 0;  // rad, rad/s: the command's frame, which the body turns to
   };
   void fly(const Estimate& e, const Frame& f, const VirtualLeg& group, ControllerOutput& out) const;
   void stand(const Estimate& e, const Frame& f, const VirtualLeg& group, ControllerOutput& out) const;

@@ -12,6 +12,7 @@
 // 2 m/s from rest, every robot falls within a second without it.
 #pragma once
 
+#include "hopsim/control/command_guidance.hpp"
 #include "hopsim/control/controller.hpp"
 
 namespace hopsim {
@@ -23,23 +24,28 @@ Vec2 speed_error_integral(const Vec2& integral, const Vec2& velocity_desired, co
 // The velocity moved from `from` toward `to` by at most max_change (m/s).
 Vec2 ramp_toward(const Vec2& from, const Vec2& to, double max_change);
 
-// The velocities one controller step aims at.
+// The velocities one controller step aims at, and the frame they were found in.
 struct VelocityTargets {
   Vec2 desired = Vec2::Zero();    // m/s, v_des: the command within the speed limit (tracking: ramped)
   Vec2 placement = Vec2::Zero();  // m/s, what foot placement aims at: v_des, or v_des + I when tracking
+  CommandFrame frame;             // heading, its rate, path progress
 };
 
 // A run's speed loop: the integral between steps. In thesis mode
 // (controller.track false, or the command's track false) placement is exactly the command.
 class SpeedLoop {
  public:
-  SpeedLoop(const ControllerSpec& gains, double step) : gains_(gains), step_(step), was_tracking_(gains.track) {}
+  SpeedLoop(const ControllerSpec& gains, double step)
+      : gains_(gains), step_(step), guidance_(gains, step), was_tracking_(gains.track) {}
   VelocityTargets update(const MotionCommand& command, const Estimate& estimate);
+  // The targets' frame and path progress written into a controller's trace.
+  static void trace(const VelocityTargets& targets, ControllerTrace& trace);
   const Vec2& integral() const { return integral_; }
 
  private:
   ControllerSpec gains_;  // a copy: a loop never outlives what it was built from
   double step_;
+  CommandGuidance guidance_;
   Vec2 integral_ = Vec2::Zero();
   Vec2 ramped_ = Vec2::Zero();  // m/s, the command as it ramps (tracking mode)
   bool was_tracking_;           // at the last update: a switch on restarts the ramp from the robot's speed

@@ -3,7 +3,9 @@
 #pragma once
 
 #include <charconv>
+#include <optional>
 #include <string>
+#include <string_view>
 
 namespace hopsim {
 
@@ -30,5 +32,9 @@ std::string significant_decimal(double value, int digits);
 // A value quoted in a message ("got 1e+300"): ten significant digits, so a
 // value typed as 0.3 reads 0.3 even after arithmetic.
 inline std::string message_decimal(double value) { return significant_decimal(value, 10); }
+
+// The whole text as one finite decimal number ("1.5", "-2e3"); nothing
+// otherwise (empty, trailing characters, inf, nan).
+std::optional<double> parse_finite_decimal(std::string_view text);
 
 }  // namespace hopsim

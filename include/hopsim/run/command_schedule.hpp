@@ -1,11 +1,18 @@
 // A run's timed commands (--commands FILE.toml, issue 12 item 5): a list of
 // [[command]] tables, each with at_s and one of
-//   speed = V              m/s forward (along +x)
-//   velocity = [VX, VY]    m/s, 3D robots only
-// An entry holds from its at_s until the next one's; before the first, the
-// program's own command (--speed, --velocity or the default) runs. Times
-// rise strictly; speeds lie within the robot's limit in force
-// (controller.max_speed, or track_max_speed in tracking mode).
+//   speed = V                   m/s forward (along the heading; 2D: along +x)
+//   velocity = [VX, VY]         m/s in the heading's frame, 3D robots only
+//   waypoints = [[X, Y], ...]   m, 3D: a path run at speed (default: the
+//                               program's default speed), stopping on the last
+// and, besides, 3D: heading_deg (the direction of travel from +x) and
+// turn_rate_deg_s (from at_s on), not with waypoints; any robot: track
+// (tracking mode on or off). Each entry is a whole command: what it leaves
+// out takes its default (heading 0, no turn, the robot file's
+// controller.track). An entry holds from its at_s until the next one's;
+// before the first, the program's own command runs. Times rise strictly;
+// speeds lie within the robot's limit in force for the entry
+// (controller.max_speed, or track_max_speed in tracking mode) and turn rates
+// within controller.turn_rate_limit_deg_s.
 #pragma once
 
 #include <string>

@@ -61,6 +61,11 @@ struct ControllerSpec {
   double track_integral_limit = 0; // m/s, bound of the integral, per axis
   double track_max_speed = 0;      // m/s, |v_des| limit in tracking mode
   double track_acceleration = 0;   // m/s^2, how fast the followed command moves to a new one
+  // Steering (3D; any mode): the command's frame turns at most this fast, and
+  // a path of waypoints becomes a velocity along its segments.
+  double turn_rate_limit_deg_s = 0;  // deg/s, also the largest turn rate a command may ask
+  double path_cross_track_gain = 0;  // 1/s, velocity back toward the segment per m off it
+  double path_deceleration = 0;      // m/s^2, braking before a corner and the last waypoint
 
   // The command limit in force: max_speed, or track_max_speed when tracking;
   // and its key, for messages.

@@ -94,6 +94,7 @@ TEST(SpeedLoop, AHeadingTurnsTheCommandAndWhatTheLoopLearnt) {
   ControllerSpec gains = tracking_gains();
   MotionCommand command = velocity_command({0.5, 0.0});
   command.heading = std::numbers::pi / 2;  // +y
+  gains.turn_rate_limit_deg_s = 90 / kStep;  // the frame turns the 90 degrees in the first step
   gains.track = false;
   const VelocityTargets thesis = SpeedLoop(gains, kStep).update(command, moving_at({0, 0}));
   EXPECT_NEAR(thesis.desired.x(), 0, 1e-15);

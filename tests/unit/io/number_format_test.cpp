@@ -113,5 +113,15 @@ TEST(MessageDecimal, TenDigitsSoArithmeticDoesNotShow) {
   EXPECT_EQ(message_decimal(100), "100");
 }
 
+TEST(ParseFiniteDecimal, TheWholeTextAsOneFiniteNumber) {
+  EXPECT_EQ(parse_finite_decimal("1.5"), 1.5);
+  EXPECT_EQ(parse_finite_decimal("-2e3"), -2000);
+  EXPECT_FALSE(parse_finite_decimal(""));
+  EXPECT_FALSE(parse_finite_decimal("1.5x"));
+  EXPECT_FALSE(parse_finite_decimal(" 1"));
+  EXPECT_FALSE(parse_finite_decimal("inf"));
+  EXPECT_FALSE(parse_finite_decimal("nan"));
+}
+
 }  // namespace
 }  // namespace hopsim

@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <numbers>
+#include <vector>
+
 #include "hopsim/core/errors.hpp"
 #include "hopsim/run/run.hpp"
 #include "test_support.hpp"
@@ -35,9 +38,9 @@ TEST(CommandSchedule, EntriesInTimeOrderWithSpeedOrVelocity) {
 TEST(CommandSchedule, MistakesNameTheFileTheEntryAndTheKey) {
   const RobotSpec planar = test::shipped_robot("monopod2d.toml");
   EXPECT_EQ(error_of("", planar),
-            "cmds.toml: command: expected [[command]] tables, each with at_s and one of speed, velocity");
+            "cmds.toml: command: expected [[command]] tables, each with at_s and speed, velocity or waypoints");
   EXPECT_EQ(error_of("[[command]]\nspeed = 0.5\n", planar), "cmds.toml: command[1].at_s: missing (expected [0, 1e+06] s)");
-  EXPECT_EQ(error_of("[[command]]\nat_s = 1\n", planar), "cmds.toml: command[1]: give speed or velocity besides at_s");
+  EXPECT_EQ(error_of("[[command]]\nat_s = 1\n", planar), "cmds.toml: command[1]: give speed, velocity or waypoints besides at_s");
   EXPECT_EQ(error_of("[[command]]\nat_s = 0\nspeed = 0.5\n[[command]]\nat_s = 0\nspeed = 0.2\n", planar),
             "cmds.toml: command[2].at_s: must be later than command[1].at_s (0 s), got 0");
   EXPECT_EQ(error_of("[[command]]\nat_s = 0\nspeed = 1.5\n", planar),
@@ -57,6 +60,56 @@ TEST(CommandSchedule, MistakesNameTheFileTheEntryAndTheKey) {
   const RobotSpec tracking = test::shipped_robot("monopod2d.toml", {{"controller.track", "true"}});
   EXPECT_NE(error_of("[[command]]\nat_s = 0\nspeed = 1.2\n", tracking).find("controller.track_max_speed"),
             std::string::npos);
+}
+
+TEST(CommandSchedule, HeadingsTurnRatesPathsAndTracking) {
+  const RobotSpec spec = test::shipped_robot("quadruped3d.toml");
+  const CommandSchedule s = parse_command_schedule(
+      "[[command]]\nat_s = 2\nspeed = 0.5\nheading_deg = 90\ntrack = true\n"
+      "[[command]]\nat_s = 10\nspeed = 0.5\nheading_deg = 30\nturn_rate_deg_s = 10\n"
+      "[[command]]\nat_s = 20\nspeed = 0.4\nwaypoints = [[1, 0], [1, 1]]\n"
+      "[[command]]\nat_s = 40\nwaypoints = [[0, 0]]\n",
+      "cmds.toml", spec);
+  ASSERT_EQ(s.size(), 4u);
+  constexpr double kDeg = std::numbers::pi / 180;
+  EXPECT_DOUBLE_EQ(s[0].command.heading, 90 * kDeg);
+  EXPECT_EQ(s[0].command.track, true);
+  EXPECT_FALSE(s[1].command.track.has_value()) << "an entry without track takes the robot file's";
+  EXPECT_NEAR(s[1].command.heading_at(10), 30 * kDeg, 1e-12) << "the heading turns from the entry's start";
+  EXPECT_NEAR(s[1].command.heading_at(12), 50 * kDeg, 1e-12);
+  EXPECT_EQ(s[2].command.mode, MotionCommand::Mode::Path);
+  EXPECT_EQ(s[2].command.waypoints, (std::vector<Vec2>{{1, 0}, {1, 1}}));
+  EXPECT_EQ(s[2].command.path_speed, 0.4);
+  EXPECT_EQ(s[3].command.path_speed, spec.controller.max_speed) << "a path without speed runs the default speed";
+}
+
+TEST(CommandSchedule, SteeringMistakesNameTheKey) {
+  const RobotSpec planar = test::shipped_robot("monopod2d.toml");
+  const RobotSpec spatial = test::shipped_robot("monopod3d.toml");
+  EXPECT_EQ(error_of("[[command]]\nat_s = 0\nspeed = 0.5\nheading_deg = 10\n", planar),
+            "cmds.toml: command[1].heading_deg: only for 3D robots");
+  EXPECT_EQ(error_of("[[command]]\nat_s = 0\nwaypoints = [[1, 1]]\n", planar),
+            "cmds.toml: command[1].waypoints: only for 3D robots");
+  EXPECT_EQ(error_of("[[command]]\nat_s = 0\nspeed = 0.5\nturn_rate_deg_s = 31\n", spatial),
+            "cmds.toml: command[1].turn_rate_deg_s: must be within [-30, 30] deg/s "
+            "(controller.turn_rate_limit_deg_s of " + spatial.source + "), got 31");
+  EXPECT_EQ(error_of("[[command]]\nat_s = 0\nwaypoints = [[1, 1]]\nheading_deg = 10\n", spatial),
+            "cmds.toml: command[1]: a path sets its own heading: no heading_deg or turn_rate_deg_s with waypoints");
+  EXPECT_EQ(error_of("[[command]]\nat_s = 0\nwaypoints = [[1, 1]]\nspeed = -0.2\n", spatial),
+            "cmds.toml: command[1].speed: must be within [0, 1.2] m/s (controller.max_speed of " + spatial.source +
+                "), got -0.2");
+  EXPECT_EQ(error_of("[[command]]\nat_s = 0\nwaypoints = [[1, 1, 2]]\n", spatial).rfind("cmds.toml: command[1].waypoints:", 0),
+            0u);
+  EXPECT_EQ(error_of("[[command]]\nat_s = 0\nspeed = 0.5\nheading_deg = 400\n", spatial)
+                .rfind("cmds.toml: command[1].heading_deg: must be", 0),
+            0u);
+  EXPECT_EQ(error_of("[[command]]\nat_s = 0\nspeed = 0.5\ntrack = 1\n", spatial)
+                .rfind("cmds.toml: command[1].track: must be true or false", 0),
+            0u);
+  // An entry's own track sets the limit its speed is checked against.
+  EXPECT_EQ(error_of("[[command]]\nat_s = 0\nspeed = 0.95\ntrack = true\n", spatial),
+            "cmds.toml: command[1].speed: must be within [-0.9, 0.9] m/s (controller.track_max_speed of " +
+                spatial.source + "), got 0.95");
 }
 
 TEST(CommandsStarted, AnEntryStartsAtTheStepThatReachesItsTime) {
