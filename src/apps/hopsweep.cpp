@@ -121,7 +121,8 @@ int run_main(int argc, char** argv) {
   bool restart = false, quiet = false, list_cases = false;
   app.add_option("study", study_path, "study file (a bare name is also looked up in robots/studies/)")->required();
   app.add_option("--out", out,
-                 "CSV to write (default STUDY-NAME.csv here); OUT.md and, for two-axis grids, OUT.png beside it");
+                 "CSV to write (default STUDY-NAME.csv here); OUT.md and, for two-axis grids, OUT.png beside it "
+                 "(speed studies: OUT.speed.png)");
   app.add_option("--jobs", jobs, "worker processes (default: all cores available, here " + std::to_string(jobs) + ")")
       ->check(CLI::Range(1, 1024));
   app.add_option("--perturb", perturb,
@@ -145,8 +146,15 @@ int run_main(int argc, char** argv) {
       "perturb_amplitude, title. [base]: robot-file keys every case starts from. Then either [[case]]\n"
       "tables (id = \"...\" plus robot-file keys, e.g. controller.ks = 2600, validated as --set) or one\n"
       "[grid] of axes (key = [values] or key = { from = A, to = B, step = S }): their product, axes in\n"
-      "robot-file order, the first varying slowest. Shipped: robots/studies/thesis_table_3_1.toml,\n"
-      "thesis_table_3_2.toml, thesis_table_3_3.toml, thesis_figure_3_1.toml.\n\n"
+      "robot-file order, the first varying slowest. Beside robot-file keys, cases, axes and [base] may set\n"
+      "the command: command.speed (m/s forward; default min(controller.max_speed, the limit in force))\n"
+      "and command.heading_deg (3D, within +-360; default 0). A speed must be within the case's limit in\n"
+      "force (controller.max_speed, or controller.track_max_speed with controller.track = true); a grid\n"
+      "case beyond it is left out with a note, a value no case can run is an error. Such a study adds\n"
+      "achieved_speed_mps (mean speed along the command over the second half); one that varies\n"
+      "command.speed also draws OUT.speed.png (commanded vs achieved, a line per mode) and its .gp.\n"
+      "Shipped: robots/studies/thesis_table_3_1.toml, thesis_table_3_2.toml, thesis_table_3_3.toml,\n"
+      "thesis_figure_3_1.toml, and speed_*.toml (thesis vs tracking mode, one per robot and gait).\n\n"
       "Output: one row per case in case order: case, index, the varied parameters, every key of the run\n"
       "summary (as monopod --summary-json), apex_clearance_m, placement_error_m, leg_settle_s, verdict,\n"
       "pitch_ok, hop_ok, placement_ok, then the timing columns wall_s, steps_per_s, realtime_factor (the\n"
@@ -172,6 +180,7 @@ int run_main(int argc, char** argv) {
       for (const auto& o : study.cases[i].overrides) std::printf(" %s=%s", o.key.c_str(), o.value.c_str());
       std::printf("\n");
     }
+    for (const auto& note : study.skipped_cases) std::printf("left out %s\n", note.c_str());
     return kExitOk;
   }
   SweepOptions options;
@@ -192,6 +201,9 @@ int run_main(int argc, char** argv) {
   }
   if (!quiet) {
     report(result, study.name, false);
+    if (!study.skipped_cases.empty())
+      std::printf("  left out %zu grid case(s) whose speed is beyond their mode's limit (named in the .md)\n",
+                  study.skipped_cases.size());
     if (shard.count > 1)
       std::printf("  shard %d/%d: merge the shards with hopsweep merge OUT.csv SHARDS... --study %s\n", shard.index,
                   shard.count, study.source.c_str());

@@ -1,6 +1,9 @@
 #include "hopsim/study/study.hpp"
 
 #include <algorithm>
+#include <charconv>
+#include <iterator>
+#include <map>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -68,6 +71,19 @@ const TomlSchema& study_schema() {
 }
 
 const KeyRule& rule(const std::string& key) { return *study_schema().find(key); }
+
+// The keys of a case's command: set in [base], [[case]] or [grid] beside
+// robot-file keys, and taken out before the robot file is parsed.
+const TomlSchema& command_schema() {
+  static const TomlSchema schema({
+      {kCommandSpeedKey, Number, "m/s",
+       "forward speed commanded (along the heading in 3D), within the limit in force: controller.max_speed, "
+       "or controller.track_max_speed when controller.track = true; default min(max_speed, that limit)"},
+      {kCommandHeadingKey, Number, "deg", "3D only: direction of travel from the world's x axis; default 0",
+       any_finite(), closed(-360, 360)},
+  });
+  return schema;
+}
 
 double number_or(const toml::table& root, const std::string& key, double fallback, const ValueOrigin& errors) {
   const toml::node* node = node_at(root, key);
@@ -294,11 +310,19 @@ void read_grid(const toml::node& grid_node, const ValueOrigin& errors, Study& st
   for (const auto& [key, value] : leaves) study.axes.push_back({key, axis_values(key, *value, errors)});
 }
 
+// The overrides that are robot-file keys (not command keys).
+std::vector<Override> robot_overrides(const std::vector<Override>& overrides) {
+  std::vector<Override> robot;
+  std::copy_if(overrides.begin(), overrides.end(), std::back_inserter(robot),
+               [](const Override& o) { return !is_command_key(o.key); });
+  return robot;
+}
+
 // The robot file a study names, with the base applied, must be the program's robot.
 RobotSpec check_base_robot(const Study& study, const std::vector<Override>& base, const ValueOrigin& errors) {
   RobotSpec base_spec;
   try {
-    base_spec = parse_robot_spec(study.robot_text, study.robot_path, robot_kinds(), base, study.gait);
+    base_spec = parse_robot_spec(study.robot_text, study.robot_path, robot_kinds(), robot_overrides(base), study.gait);
   } catch (const InputError& e) {
     std::string message = e.what();
     if (message.rfind("--set ", 0) == 0) message = message.substr(6);
@@ -314,9 +338,12 @@ RobotSpec check_base_robot(const Study& study, const std::vector<Override>& base
 
 // Axes and parameter columns in schema order: the thesis's order (m_b, m_L, m_s, ks, k1..k5).
 // Unknown keys are left to parse_robot_spec: its message lists the section's keys.
+// Command keys follow the robot's, so a mode axis (controller.track) varies
+// slower than a speed axis.
 void order_parameters(const RobotKind& kind, std::vector<std::string> varied, Study& study) {
-  const std::vector<std::string> schema_keys = robot_keys(kind);
-  std::sort(study.axes.begin(), study.axes.end(), [&](const GridAxis& a, const GridAxis& b) {
+  std::vector<std::string> schema_keys = robot_keys(kind);
+  for (const KeyRule& command_rule : command_schema().rules()) schema_keys.push_back(command_rule.key);
+  std::stable_sort(study.axes.begin(), study.axes.end(), [&](const GridAxis& a, const GridAxis& b) {
     return std::find(schema_keys.begin(), schema_keys.end(), a.key) <
            std::find(schema_keys.begin(), schema_keys.end(), b.key);
   });
@@ -348,27 +375,111 @@ void expand_grid(const std::vector<Override>& base, const ValueOrigin& errors, S
   }
 }
 
+// A command key's value: the TOML text of a number, within the key's range.
+double command_number(const Override& o, const std::string& where, const ValueOrigin& errors) {
+  const KeyRule* key_rule = command_schema().find(o.key);
+  if (!key_rule) errors.fail(where + ": " + o.key, "unknown key (" + command_schema().known_near(o.key) + ")");
+  double v = 0;
+  const auto parsed = std::from_chars(o.value.data(), o.value.data() + o.value.size(), v);
+  if (parsed.ec != std::errc() || parsed.ptr != o.value.data() + o.value.size() || !std::isfinite(v))
+    errors.fail(where + ": " + o.key, "must be a number in " + key_rule->unit + ", got " + o.value);
+  if (!key_rule->allowed().contains(v))
+    errors.fail(where + ": " + o.key, "must be within " + key_rule->allowed().describe() + " " + key_rule->unit +
+                                          ", got " + o.value);
+  return v;
+}
+
+// The command a case's runs follow, from its command keys and its validated robot.
+CaseCommand read_command(const std::vector<Override>& overrides, const RobotSpec& spec, const std::string& where,
+                         const ValueOrigin& errors) {
+  CaseCommand command;
+  command.speed_mps = std::min(spec.controller.max_speed, spec.controller.speed_limit());
+  for (const auto& o : overrides) {
+    if (!is_command_key(o.key)) continue;
+    const double v = command_number(o, where, errors);
+    if (o.key == kCommandHeadingKey) {
+      if (spec.dim != 3) errors.fail(where + ": " + o.key, "only for 3D robots (this study has dim = 2)");
+      command.heading_deg = v;
+    } else {
+      command.speed_mps = v;
+    }
+  }
+  return command;
+}
+
+// Why a case cannot run its speed ("" when it can): beyond the limit in force.
+std::string speed_beyond_limit(const CaseCommand& command, const RobotSpec& spec) {
+  const double limit = spec.controller.speed_limit();
+  if (std::abs(command.speed_mps) <= limit) return "";
+  return "must be within [-" + message_decimal(limit) + ", " + message_decimal(limit) + "] m/s (" +
+         spec.controller.speed_limit_key() + " of " + spec.source + "), got " + message_decimal(command.speed_mps);
+}
+
+// The text of a parameter a case does not set: the robot file's, or the command's default.
+std::string default_parameter(const toml::table& robot_table, const std::string& key, const StudyCase& c,
+                              const std::string& gait) {
+  if (key == kCommandSpeedKey) return shortest_decimal(c.command.speed_mps);
+  if (key == kCommandHeadingKey) return shortest_decimal(c.command.heading_deg);
+  return robot_file_value(robot_table, key, gait);
+}
+
 // Every case validated against the robot file exactly as --set would be,
-// and the parameter values each runs with.
+// its command read, and the parameter values each runs with. A grid case
+// whose speed is beyond its mode's limit is left out with a note (a grid of
+// modes x speeds holds speeds one mode cannot run); a [[case]]'s is an error.
 void check_cases(const ValueOrigin& errors, Study& study) {
   const toml::table robot_table = toml::parse(study.robot_text, study.robot_path);
+  std::vector<StudyCase> kept;
+  std::map<std::string, std::string> speeds_left_out;  // speed text -> why, while no case runs it
+  std::set<std::string> speeds_run;
   for (auto& c : study.cases) {
+    const std::string where = (study.is_grid() ? "grid case " : "case ") + c.id;
+    RobotSpec spec;
     try {
-      study.specs.push_back(
-          parse_robot_spec(study.robot_text, study.robot_path, robot_kinds(), c.overrides, study.gait));
+      spec = parse_robot_spec(study.robot_text, study.robot_path, robot_kinds(), robot_overrides(c.overrides),
+                              study.gait);
     } catch (const InputError& e) {
       std::string message = e.what();
       if (message.rfind("--set ", 0) == 0) message = message.substr(6);
-      errors.fail((study.is_grid() ? "grid case " : "case ") + c.id, message);
+      errors.fail(where, message);
     }
+    c.command = read_command(c.overrides, spec, where, errors);
+    study.sets_command = study.sets_command || std::any_of(c.overrides.begin(), c.overrides.end(),
+                                                           [](const Override& o) { return is_command_key(o.key); });
+    auto speed = std::find_if(c.overrides.begin(), c.overrides.end(),
+                              [](const Override& o) { return o.key == kCommandSpeedKey; });
+    const std::string speed_text = speed == c.overrides.end() ? "" : speed->value;
+    if (const std::string why = speed_beyond_limit(c.command, spec); !why.empty()) {
+      if (!study.is_grid()) errors.fail(where + ": " + kCommandSpeedKey, why);
+      study.skipped_cases.push_back(c.id + ": " + kCommandSpeedKey + " " + why);
+      speeds_left_out.emplace(speed_text, c.id + ": " + why);
+      continue;
+    }
+    speeds_run.insert(speed_text);
     for (const auto& key : study.parameter_keys) {
       auto own = std::find_if(c.overrides.begin(), c.overrides.end(), [&](const Override& o) { return o.key == key; });
-      c.parameter_values.push_back(own != c.overrides.end() ? own->value : robot_file_value(robot_table, key, study.gait));
+      c.parameter_values.push_back(own != c.overrides.end() ? own->value
+                                                            : default_parameter(robot_table, key, c, study.gait));
     }
+    study.specs.push_back(std::move(spec));
+    kept.push_back(std::move(c));
   }
+  // A speed that no mode of the grid can run is a mistake, not a mode's limit.
+  const bool speed_axis = study.varies_speed();
+  for (const auto& [speed_text, why] : speeds_left_out)
+    if (!speeds_run.count(speed_text))
+      errors.fail(std::string(speed_axis ? "grid." : "base.") + kCommandSpeedKey,
+                  "no case can run " + speed_text + " m/s: grid case " + why);
+  study.cases = std::move(kept);
 }
 
 }  // namespace
+
+bool is_command_key(const std::string& key) { return key.rfind("command.", 0) == 0; }
+
+bool Study::varies_speed() const {
+  return std::find(parameter_keys.begin(), parameter_keys.end(), kCommandSpeedKey) != parameter_keys.end();
+}
 
 Study parse_study(const std::string& toml_text_in, const std::string& source_name, const std::string& base_directory) {
   const ValueOrigin errors(source_name, "study file");

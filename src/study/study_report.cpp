@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <iterator>
 #include <map>
 #include <sstream>
 
@@ -14,6 +15,7 @@
 #include "hopsim/io/data_paths.hpp"
 #include "hopsim/io/gnuplot.hpp"
 #include "hopsim/io/number_format.hpp"
+#include "hopsim/study/case_run.hpp"
 #include "hopsim/study/study_measures.hpp"
 
 namespace hopsim {
@@ -55,6 +57,105 @@ std::string verdict_symbol(const RowView& v) {
   if (stable) return all ? "S" : "s";
   const std::string falls = v.get("falls");
   return falls.empty() ? "F" : "F " + falls + "/" + v.get("runs");
+}
+
+// A figure's title: the study's, with how long and how often each case ran.
+std::string figure_title(const Study& study) {
+  return (study.title.empty() ? study.name : study.title) + " (" + shortest_decimal(study.duration_s) + " s runs" +
+         (study.perturb_runs > 0 ? ", ensembles of " + std::to_string(study.perturb_runs) : "") + ")";
+}
+
+const char* mode_name(const RobotSpec& spec) { return spec.controller.track ? "tracking" : "thesis"; }
+
+// A row's case (its index column), for what the row does not hold: the mode a robot file sets, the command.
+size_t row_case(const CsvRow& row) { return static_cast<size_t>(std::strtoul(row[1].c_str(), nullptr, 10)); }
+const RobotSpec& row_spec(const Study& study, const CsvRow& row) { return study.specs.at(row_case(row)); }
+double row_speed(const Study& study, const CsvRow& row) { return study.cases.at(row_case(row)).command.speed_mps; }
+
+// The parameters a speed line holds fixed, in a line's label: all but the speed and the mode.
+std::string fixed_parameters(const Study& study, const RowView& v) {
+  std::string out;
+  for (const auto& key : study.parameter_keys)
+    if (key != kCommandSpeedKey && key != "controller.track") out += ", " + key + " = " + v.get(key);
+  return out;
+}
+
+struct SpeedPoint {
+  double command = 0;    // m/s
+  std::string achieved;  // m/s, the run's or the ensemble's mean ("" when not measured)
+  std::string spread;    // m/s, the ensemble's std ("" for single runs)
+  std::string falls;     // "3/20" for ensembles, "fell" for a fallen run, "" otherwise
+};
+
+struct SpeedLine {
+  std::string label;  // "thesis mode", "tracking mode, command.heading_deg = 90"
+  std::vector<SpeedPoint> points;
+};
+
+// The rows as lines of commanded against achieved speed: one per mode (and
+// per value of any other parameter), in case order. What the Markdown
+// section and the plot both show.
+std::vector<SpeedLine> speed_lines(const Study& study, const StudyTable& table, const std::vector<CsvRow>& rows) {
+  std::vector<SpeedLine> lines;
+  const size_t std_column = table.column(std::string(kAchievedSpeedKey) + "_std");
+  for (const auto& row : rows) {
+    const RowView v{table, row};
+    const std::string label = std::string(mode_name(row_spec(study, row))) + " mode" + fixed_parameters(study, v);
+    auto line = std::find_if(lines.begin(), lines.end(), [&](const SpeedLine& l) { return l.label == label; });
+    if (line == lines.end()) line = lines.insert(lines.end(), SpeedLine{label, {}});
+    SpeedPoint point{row_speed(study, row), v.get(kAchievedSpeedKey), "", ""};
+    if (std_column != std::string::npos) point.spread = row[std_column];
+    if (study.perturb_runs > 0)
+      point.falls = v.get("falls") == "0" ? "" : v.get("falls") + "/" + v.get("runs");
+    else
+      point.falls = v.get("verdict") == "fell" ? "fell" : "";
+    line->points.push_back(point);
+  }
+  return lines;
+}
+
+// 3 decimals, and no "-0.000" for a speed that is zero to that precision.
+std::string speed_text(const std::string& cell) {
+  const std::string text = fixed(cell, 3);
+  return text == "-0.000" ? "0.000" : text;
+}
+
+// Commanded against achieved speed: a row per command, a column per line, the cases left out named.
+void speed_section(const Study& study, const StudyTable& table, const std::vector<CsvRow>& rows, std::ostream& out) {
+  const std::vector<SpeedLine> lines = speed_lines(study, table, rows);
+  std::vector<double> commands;
+  for (const auto& line : lines)
+    for (const auto& point : line.points) commands.push_back(point.command);
+  std::sort(commands.begin(), commands.end());
+  commands.erase(std::unique(commands.begin(), commands.end()), commands.end());
+  const bool ensemble = study.perturb_runs > 0;
+  out << "\n## Commanded vs achieved speed\n\n"
+      << "Achieved: the mean speed over the second half of each run along the commanded direction, in m/s"
+      << (ensemble ? "; the ensemble's mean ± standard deviation, and its falls when some run fell" : "")
+      << "; - : not run.\n\n| command (m/s) |";
+  for (const auto& line : lines) out << " " << line.label << " |";
+  out << "\n|---|";
+  for (size_t i = 0; i < lines.size(); ++i) out << "---|";
+  out << "\n";
+  for (const double command : commands) {
+    out << "| " << shortest_decimal(command) << " |";
+    for (const auto& line : lines) {
+      auto point = std::find_if(line.points.begin(), line.points.end(),
+                                [&](const SpeedPoint& p) { return p.command == command; });
+      if (point == line.points.end()) {
+        out << " - |";
+        continue;
+      }
+      out << " " << speed_text(point->achieved);
+      if (ensemble) out << " ± " << speed_text(point->spread);
+      out << (point->falls.empty() ? "" : " (" + point->falls + " fell)") << " |";
+    }
+    out << "\n";
+  }
+  if (!study.skipped_cases.empty()) {
+    out << "\nLeft out, beyond the mode's speed limit:\n\n";
+    for (const auto& note : study.skipped_cases) out << "- " << note << "\n";
+  }
 }
 
 }  // namespace
@@ -129,6 +230,7 @@ std::string study_markdown(const Study& study, const StudyTable& table, const st
     out << "S: stable, all three conditions met; s: stable, a condition not met; F: fell"
         << (study.perturb_runs > 0 ? " (falls/runs)" : "") << ".\n\n";
   out << "```\n" << condition_definitions(study.limits) << "```\n";
+  if (study.sets_command) speed_section(study, table, rows, out);
   return out.str();
 }
 
@@ -161,11 +263,7 @@ std::string write_stability_map(const Study& study, const StudyTable& table, con
     return out + ")";
   };
   std::ostringstream script;
-  script << "set title "
-         << gnuplot_quote((study.title.empty() ? study.name : study.title) + " (" + shortest_decimal(study.duration_s) +
-                          " s runs" +
-                          (study.perturb_runs > 0 ? ", ensembles of " + std::to_string(study.perturb_runs) : "") + ")")
-         << "\n"
+  script << "set title " << gnuplot_quote(figure_title(study)) << "\n"
          << "set xlabel " << gnuplot_quote(parameter_label(across.key)) << "\n"
          << "set ylabel " << gnuplot_quote(parameter_label(down.key)) << "\n"
          << "set xtics " << tics(across) << "\n"
@@ -185,6 +283,41 @@ std::string write_stability_map(const Study& study, const StudyTable& table, con
   return write_gnuplot_figure("stability map", png_path, "pngcairo size 900,700 font 'sans,10'", script.str());
 }
 
+std::string write_speed_plot(const Study& study, const StudyTable& table, const std::vector<CsvRow>& rows,
+                             const std::string& png_path) {
+  if (!study.varies_speed()) return "";
+  const std::vector<SpeedLine> lines = speed_lines(study, table, rows);
+  double lowest = 0, highest = 0;
+  std::vector<std::string> points;  // "command achieved std" lines, a block per line
+  for (const auto& line : lines) {
+    points.emplace_back();
+    for (const auto& point : line.points) {
+      lowest = std::min(lowest, point.command);
+      highest = std::max(highest, point.command);
+      if (fixed(point.achieved, 6) == "-") continue;  // no speed measured (a fall before the second half)
+      points.back() += shortest_decimal(point.command) + " " + point.achieved + " " +
+                       (point.spread.empty() ? "0" : point.spread) + "\n";
+    }
+  }
+  const double margin = 0.05 * std::max(0.5, highest - lowest);
+  auto bound = [](double v) { return shortest_decimal(std::round(v * 1000) / 1000); };  // 1.26, not 1.2599999999999998
+  const char* colours[] = {"#1f78b4", "#e66101", "#33a02c", "#6a3d9a", "#b15928", "#e31a1c"};
+  std::ostringstream script;
+  script << "set title " << gnuplot_quote(figure_title(study)) << "\n"
+         << "set xlabel 'commanded speed (m/s)'\n"
+         << "set ylabel " << gnuplot_quote("achieved speed (m/s), second half" +
+                                           std::string(study.perturb_runs > 0 ? ", mean ± std" : "")) << "\n"
+         << "set xrange [" << bound(lowest - margin) << ":" << bound(highest + margin) << "]\n"
+         << "set grid\nset key top left box opaque reverse Left\n";
+  for (size_t i = 0; i < lines.size(); ++i) script << "$mode" << i << " << EOD\n" << points[i] << "EOD\n";
+  script << "plot x with lines dt 2 lw 1.5 lc rgb '#808080' title 'achieved = commanded'";
+  for (size_t i = 0; i < lines.size(); ++i)
+    script << ", \\\n  $mode" << i << " using 1:2:3 with yerrorlines lw 2 pt 7 ps 1.2 lc rgb '"
+           << colours[i % std::size(colours)] << "' title " << gnuplot_quote(lines[i].label);
+  script << "\n";
+  return write_gnuplot_figure("speed plot", png_path, "pngcairo size 800,600 font 'sans,10'", script.str());
+}
+
 StudyReports write_study_reports(const Study& study, const StudyTable& table, const std::vector<CsvRow>& rows,
                                  const std::string& csv_path) {
   StudyReports reports;
@@ -194,6 +327,15 @@ StudyReports write_study_reports(const Study& study, const StudyTable& table, co
   if (study.axes.size() == 2) {
     const std::string png = companion_path(csv_path, ".csv", ".png");
     std::string warning = write_stability_map(study, table, rows, png);
+    if (warning.empty()) {
+      reports.written.push_back(png);
+      reports.written.push_back(gnuplot_script_path(png));
+    } else
+      reports.warnings.push_back(warning);
+  }
+  if (study.varies_speed()) {
+    const std::string png = companion_path(csv_path, ".csv", ".speed.png");
+    std::string warning = write_speed_plot(study, table, rows, png);
     if (warning.empty()) {
       reports.written.push_back(png);
       reports.written.push_back(gnuplot_script_path(png));

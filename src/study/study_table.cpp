@@ -9,6 +9,7 @@
 #include "hopsim/control/controller.hpp"
 #include "hopsim/io/number_format.hpp"
 #include "hopsim/run/robot_registry.hpp"
+#include "hopsim/study/case_run.hpp"
 #include "hopsim/study/study_measures.hpp"
 
 namespace hopsim {
@@ -64,6 +65,7 @@ size_t count_stable(const CsvRow& header, const std::vector<CsvRow>& rows) {
 StudyTable::StudyTable(const Study& study) : study_(study) {
   std::vector<std::string> keys = probe_keys(study);
   for (const auto& key : kMeasureKeys) keys.push_back(key);
+  if (study.sets_command) keys.push_back(kAchievedSpeedKey);  // what run_study_case adds
   std::vector<std::string> timing;
   header_ = {"case", "index"};
   for (const auto& key : study.parameter_keys) header_.push_back(key);

@@ -13,3 +13,5 @@ hopsim_add_test(hopplot_cli LABELS cli SOURCES hopplot_cli_test.cpp LIBRARIES ho
 add_dependencies(hopplot_cli hopplot monopod quadruped)
 hopsim_add_test(window_cli LABELS cli window SOURCES window_cli_test.cpp LIBRARIES hopsim_render X11::X11 TIMEOUT 180)
 add_dependencies(window_cli monopod quadruped)
+hopsim_add_test(speed_study_cli LABELS cli study SOURCES speed_study_cli_test.cpp LIBRARIES hopsim_study)
+add_dependencies(speed_study_cli hopsweep)

@@ -87,6 +87,59 @@ TEST(ShippedStudies, Figure31IsTheNineByThirtyOneGrid) {
   EXPECT_DOUBLE_EQ(s.specs[31].controller.ks, 500);
 }
 
+TEST(ShippedStudies, EveryShippedStudyLoads) {
+  size_t count = 0;
+  for (const auto& entry : fs::directory_iterator(studies(""))) {
+    if (entry.path().extension() != ".toml") continue;
+    EXPECT_NO_THROW(load_study(entry.path().string())) << entry.path();
+    ++count;
+  }
+  EXPECT_EQ(count, 12u);  // the four thesis studies and the eight speed studies
+}
+
+// Each robot and gait: thesis and tracking mode, from rest to each mode's top
+// speed (the robot file's limit in force), 20 perturbed runs of 30 s.
+TEST(ShippedStudies, SpeedStudiesRunBothModesUpToEachModesTopSpeed) {
+  struct Expected {
+    const char* file;
+    const char* program;
+    int dim;
+    const char* gait;
+    size_t thesis_speeds, tracking_speeds;
+  };
+  for (const Expected& e : {Expected{"speed_monopod2d.toml", "monopod", 2, "", 5, 4},
+                            Expected{"speed_monopod3d.toml", "monopod", 3, "", 6, 4},
+                            Expected{"speed_biped.toml", "biped", 2, "", 5, 6},
+                            Expected{"speed_quadruped3d_trot.toml", "quadruped", 3, "trot", 5, 6},
+                            Expected{"speed_quadruped3d_pace.toml", "quadruped", 3, "pace", 5, 6},
+                            Expected{"speed_quadruped3d_bound.toml", "quadruped", 3, "bound", 6, 5},
+                            Expected{"speed_quadruped2d_trot.toml", "quadruped", 2, "trot", 5, 7},
+                            Expected{"speed_quadruped2d_bound.toml", "quadruped", 2, "bound", 5, 4}}) {
+    SCOPED_TRACE(e.file);
+    const Study s = load_study(studies(e.file));
+    EXPECT_EQ(s.program, e.program);
+    EXPECT_EQ(s.dim, e.dim);
+    EXPECT_EQ(s.gait, e.gait);
+    EXPECT_EQ(s.parameter_keys, (std::vector<std::string>{"controller.track", "command.speed"}));
+    EXPECT_DOUBLE_EQ(s.duration_s, 30);
+    EXPECT_EQ(s.perturb_runs, 20);
+    double thesis_top = 0, tracking_top = 0;
+    size_t thesis = 0, tracking = 0;
+    for (size_t i = 0; i < s.cases.size(); ++i) {
+      const bool tracks = s.specs[i].controller.track;
+      (tracks ? tracking : thesis) += 1;
+      double& top = tracks ? tracking_top : thesis_top;
+      top = std::max(top, s.cases[i].command.speed_mps);
+    }
+    EXPECT_EQ(thesis, e.thesis_speeds);
+    EXPECT_EQ(tracking, e.tracking_speeds);
+    EXPECT_EQ(thesis + tracking + s.skipped_cases.size(), 2 * s.axes[1].values.size());
+    // The last speed each mode runs is its limit in force.
+    EXPECT_DOUBLE_EQ(thesis_top, s.specs.front().controller.max_speed);
+    EXPECT_DOUBLE_EQ(tracking_top, s.specs.back().controller.track_max_speed);
+  }
+}
+
 TEST(ShippedStudies, BareNamesAreFoundInRobotsStudies) {
   EXPECT_EQ(load_study("thesis_table_3_2.toml").cases.size(), 8u);
 }
@@ -237,6 +290,15 @@ INSTANTIATE_TEST_SUITE_P(
                  std::string(kHeader) + "[conditions]\npitch_max = 3.0\n[grid]\ncontroller.ks = [2000]\n",
                  {"conditions.pitch_max", "pitch_mean_max_deg"}},
         BadStudy{"SyntaxError", std::string(kHeader) + "[grid\n", {"syntax error"}},
+        BadStudy{"SpeedBeyondTheLimit",
+                 std::string(kHeader) + "[[case]]\nid = \"a\"\ncommand.speed = 1.5\n",
+                 {"case a", "command.speed", "controller.max_speed", "1.2"}},
+        BadStudy{"SpeedNoGridCaseCanRun",
+                 std::string(kHeader) + "[grid]\ncontroller.track = [false, true]\ncommand.speed = [0.5, 9.0]\n",
+                 {"grid.command.speed", "no case can run 9"}},
+        BadStudy{"HeadingIn2d",
+                 std::string(kHeader) + "[[case]]\nid = \"a\"\ncommand.heading_deg = 90.0\n",
+                 {"case a", "command.heading_deg", "3D"}},
         BadStudy{"MissingRobotFile",
                  "[study]\nprogram = \"monopod\"\nrobot = \"nowhere.toml\"\n[grid]\ncontroller.ks = [2000]\n",
                  {"study.robot", "nowhere.toml"}}),

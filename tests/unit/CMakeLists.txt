@@ -25,7 +25,7 @@ hopsim_add_test(unit_render LABELS unit render SOURCES
 hopsim_add_test(unit_study LABELS unit study SOURCES
   study/case_run_test.cpp study/summary_serialization_test.cpp study/worker_pool_test.cpp study/study_csv_test.cpp
   study/study_table_test.cpp study/study_report_test.cpp study/study_runner_test.cpp study/shard_merge_test.cpp
-  study/study_measures_test.cpp
+  study/study_measures_test.cpp study/study_test.cpp
   LIBRARIES hopsim_study)
 target_include_directories(unit_study PRIVATE ${PROJECT_SOURCE_DIR}/tests/study)
 hopsim_add_test(unit_window LABELS unit window SOURCES

@@ -9,9 +9,17 @@
 
 namespace hopsim {
 
+// m/s, the run's mean speed over the second half along the commanded
+// direction (the heading's in 3D): a study that sets a command key has it.
+inline constexpr const char* kAchievedSpeedKey = "achieved_speed_mps";
+
+// From a summary's speed_x_mean_mps and speed_y_mean_mps.
+double achieved_speed(const Summary& summary, const CaseCommand& command, int dim);
+
 // Seed 0: the unperturbed start; seed N > 0: body rates perturbed by up to
 // the study's amplitude, drawn from seed N. The summary has the
-// StudyMeasures keys added.
+// StudyMeasures keys added, and kAchievedSpeedKey when the study sets a
+// command key.
 Summary run_study_case(const Study& study, size_t case_index, int seed);
 
 }  // namespace hopsim

@@ -1,9 +1,12 @@
 // A parameter study (thesis chapter 3; SPEC section 6): a base robot and
 // either a list of named cases or a grid, each case a set of robot-file
-// overrides validated exactly like --set. Loaded and validated whole before
-// anything runs, so a bad study file writes nothing.
+// overrides validated exactly like --set, and the command its runs follow
+// (command.speed, command.heading_deg: study keys, not robot-file keys).
+// Loaded and validated whole before anything runs, so a bad study file
+// writes nothing.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,14 +25,27 @@ struct StabilityLimits {
   double placement_error_max_fraction = 0;  // median |touchdown offset - neutral point| at most this share
 };
 
-struct StudyCase {
-  std::string id;                             // unique, printable, no commas or quotes
-  std::vector<Override> overrides;            // base overrides merged with the case's own (case wins)
-  std::vector<std::string> parameter_values;  // TOML text the case runs with, one per Study::parameter_keys
+// The command every run of a case follows: forward (along the heading in
+// 3D) at a constant speed.
+struct CaseCommand {
+  double speed_mps = 0;    // m/s; unset in the study: min(controller.max_speed, the limit in force), as the executables
+  double heading_deg = 0;  // deg from the world's x axis (3D only); unset: 0
 };
 
+struct StudyCase {
+  std::string id;                             // unique, printable, no commas or quotes
+  std::vector<Override> overrides;            // base overrides merged with the case's own (case wins), command keys too
+  std::vector<std::string> parameter_values;  // TOML text the case runs with, one per Study::parameter_keys
+  CaseCommand command;
+};
+
+// The study keys that set the command, beside the robot-file keys of a case, an axis or [base].
+inline constexpr const char* kCommandSpeedKey = "command.speed";
+inline constexpr const char* kCommandHeadingKey = "command.heading_deg";
+bool is_command_key(const std::string& key);
+
 struct GridAxis {
-  std::string key;                  // robot-file key
+  std::string key;                  // robot-file key or command key
   std::vector<std::string> values;  // TOML text of each value, in file order
 };
 
@@ -43,15 +59,21 @@ struct Study {
   double duration_s = 10;                   // s, each run
   std::string robot_path;                   // base robot file
   std::string robot_text;                   // its contents, read once
-  std::vector<std::string> parameter_keys;  // keys any case sets, robot-schema order: the parameter columns
+  std::vector<std::string> parameter_keys;  // keys any case sets, robot-schema order, command keys last: the parameter columns
   std::vector<GridAxis> axes;               // non-empty for a grid (schema order; the first axis varies slowest)
   std::vector<StudyCase> cases;
+  // Grid cases left out because their command.speed is beyond the case's
+  // limit in force (controller.max_speed, or track_max_speed when tracking):
+  // "ID: why", one per case. A speed no case can run is an error instead.
+  std::vector<std::string> skipped_cases;
+  bool sets_command = false;  // some case or [base] sets a command key: the CSV gets achieved_speed_mps
   int perturb_runs = 0;             // 0: one unperturbed run per case; N: seeds 1..N
   double perturb_amplitude = 0.01;  // rad/s
   StabilityLimits limits;
   std::vector<RobotSpec> specs;  // validated spec of each case, same order as cases
 
   bool is_grid() const { return !axes.empty(); }
+  bool varies_speed() const;  // command.speed is a parameter column: a speed study, with its plot
 };
 
 // Loads and validates; throws InputError with one line naming the file, the

@@ -1,6 +1,8 @@
-// A study's results for people: the Markdown table in the thesis's layout
-// and, for a two-axis grid, the stability map of thesis figure 3.1, written
-// beside the CSV (OUT.csv -> OUT.md, OUT.png).
+// A study's results for people: the Markdown table in the thesis's layout;
+// for a two-axis grid, the stability map of thesis figure 3.1; for a study
+// that varies command.speed, commanded against achieved speed (a Markdown
+// section and a plot). Written beside the CSV (OUT.csv -> OUT.md, OUT.png,
+// OUT.speed.png).
 #pragma once
 
 #include <string>
@@ -22,13 +24,19 @@ std::string study_markdown(const Study& study, const StudyTable& table, const st
 std::string write_stability_map(const Study& study, const StudyTable& table, const std::vector<CsvRow>& rows,
                                 const std::string& png_path);
 
+// Commanded (x) against achieved speed (y), one line per mode with the
+// ensemble's standard deviation as error bars, and the line y = x; for a
+// study whose parameters hold command.speed. Returns a warning as the map does.
+std::string write_speed_plot(const Study& study, const StudyTable& table, const std::vector<CsvRow>& rows,
+                             const std::string& png_path);
 
 struct StudyReports {
   std::vector<std::string> written;   // files written
   std::vector<std::string> warnings;  // e.g. no gnuplot
 };
 
-// OUT.md, and OUT.png for a two-axis grid, from the rows in case order.
+// OUT.md, OUT.png for a two-axis grid and OUT.speed.png for a speed study,
+// each figure with its script (.gp), from the rows in case order.
 // Throws EnvironmentError when the Markdown file cannot be written.
 StudyReports write_study_reports(const Study& study, const StudyTable& table, const std::vector<CsvRow>& rows,
                                  const std::string& csv_path);

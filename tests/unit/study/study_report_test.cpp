@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "hopsim/study/case_run.hpp"
 #include "study_test_support.hpp"
 #include "study_unit_support.hpp"
 
@@ -224,6 +225,98 @@ TEST_F(StabilityMap, ReportsAreTheMarkdownBesideTheCsvAndTheMapForAGrid) {
                                                             (dir_ / "g.gp").string()}));
   EXPECT_TRUE(with_gnuplot.warnings.empty());
   EXPECT_TRUE(fs::exists(dir_ / "g.png"));
+}
+
+// The 2D monopod told 0.3 and 0.6 m/s in both modes; the runs made by hand
+// with the shortfall of the thesis's laws and tracking's near-exact speeds.
+Study speed_grid(int perturb = 0) {
+  return parse_study("[study]\nprogram = \"monopod\"\nduration_s = 4.0\ntitle = \"Speeds\"\nperturb = " +
+                         std::to_string(perturb) +
+                         "\n[grid]\ncontroller.track = [false, true]\ncommand.speed = [0.3, 0.6, 1.2]\n",
+                     "speeds.toml");
+}
+
+// The first run of case `fallen` (if any) falls.
+std::vector<CsvRow> speed_rows(const Study& study, const StudyTable& table, size_t fallen = 99) {
+  const std::vector<double> achieved = {0.155, 0.31, 0.62, 0.299, 0.601};  // case order; tracking leaves out 1.2
+  std::vector<CsvRow> rows;
+  for (size_t i = 0; i < study.cases.size(); ++i) {
+    std::vector<Summary> runs(static_cast<size_t>(std::max(1, study.perturb_runs)), run(study));
+    if (i == fallen) runs.front() = run(study, true);
+    for (size_t k = 0; k < runs.size(); ++k)
+      runs[k].set(kAchievedSpeedKey, achieved[i] + (k % 2 ? 0.002 : -0.002) * (runs.size() > 1));
+    rows.push_back(table.make_row(i, runs));
+  }
+  return rows;
+}
+
+TEST(StudyMarkdown, ASpeedStudyTablesCommandedAgainstAchievedAndWhatItLeftOut) {
+  const Study study = speed_grid();
+  const StudyTable table(study);
+  const std::string md = study_markdown(study, table, speed_rows(study, table));
+  EXPECT_TRUE(contains(md, "\n## Commanded vs achieved speed\n")) << md;
+  EXPECT_TRUE(contains(md, "| command (m/s) | thesis mode | tracking mode |\n|---|---|---|\n"
+                           "| 0.3 | 0.155 | 0.299 |\n| 0.6 | 0.310 | 0.601 |\n| 1.2 | 0.620 | - |\n"))
+      << md;
+  EXPECT_TRUE(contains(md, "Left out, beyond the mode's speed limit:\n\n- controller.track=true;command.speed=1.2: "
+                           "command.speed must be within [-1, 1] m/s (controller.track_max_speed of"))
+      << md;
+}
+
+TEST(StudyMarkdown, ASpeedEnsembleShowsTheSpreadAndTheFalls) {
+  const Study study = speed_grid(2);
+  const StudyTable table(study);
+  const std::string md = study_markdown(study, table, speed_rows(study, table, 4));
+  // +-0.002 about the mean over two runs: std 0.0028.
+  EXPECT_TRUE(contains(md, "| 0.3 | 0.155 ± 0.003 | 0.299 ± 0.003 |\n")) << md;
+  EXPECT_TRUE(contains(md, "| 0.6 | 0.310 ± 0.003 | 0.601 ± 0.003 (1/2 fell) |\n")) << md;
+}
+
+TEST(StudyMarkdown, AStudyWithoutCommandKeysHasNoSpeedSection) {
+  const Study study = two_cases();
+  const StudyTable table(study);
+  EXPECT_EQ(table.column(kAchievedSpeedKey), std::string::npos);
+  EXPECT_FALSE(contains(study_markdown(study, table, {table.make_row(0, {run(study)})}), "Commanded vs achieved"));
+}
+
+TEST_F(StabilityMap, ASpeedPlotHasALinePerModeAndTheIdealLine) {
+  fake_gnuplot(
+      "cat > \"$(dirname \"$0\")/script.gp\"\n"
+      "out=$(sed -n 's/^set output \"\\(.*\\)\"$/\\1/p' \"$(dirname \"$0\")/script.gp\")\n"
+      ": > \"$out\"\n");
+  const Study study = speed_grid();
+  const StudyTable table(study);
+  const std::string png = (dir_ / "s.speed.png").string();
+  EXPECT_EQ(write_speed_plot(study, table, speed_rows(study, table), png), "");
+  const std::string script = test::slurp(dir_ / "bin" / "script.gp");
+  EXPECT_TRUE(contains(script, "set title \"Speeds (4 s runs)\"\n")) << script;
+  EXPECT_TRUE(contains(script, "set xrange [-0.06:1.26]\n")) << script;  // 0 to the top speed, 5 % either side
+  // Blocks of commanded, achieved and its spread (none for single runs), one per mode.
+  EXPECT_TRUE(contains(script, "$mode0 << EOD\n0.3 0.155 0\n0.6 0.31 0\n1.2 0.62 0\nEOD\n")) << script;
+  EXPECT_TRUE(contains(script, "$mode1 << EOD\n0.3 0.299 0\n0.6 0.601 0\nEOD\n")) << script;
+  EXPECT_TRUE(contains(script, "plot x with lines dt 2 lw 1.5 lc rgb '#808080' title 'achieved = commanded'"))
+      << script;
+  EXPECT_TRUE(contains(script, "$mode0 using 1:2:3 with yerrorlines")) << script;
+  EXPECT_TRUE(contains(script, "title \"thesis mode\"")) << script;
+  EXPECT_TRUE(contains(script, "title \"tracking mode\"")) << script;
+  const Study ensemble = speed_grid(2);
+  const StudyTable ensemble_table(ensemble);
+  EXPECT_EQ(write_speed_plot(ensemble, ensemble_table, speed_rows(ensemble, ensemble_table), png), "");
+  const std::string with_spread = test::slurp(dir_ / "bin" / "script.gp");
+  EXPECT_TRUE(contains(with_spread, "mean ± std")) << with_spread;
+  EXPECT_TRUE(contains(with_spread, " 0.0028284271")) << with_spread;  // the std of +-0.002 over two runs
+  EXPECT_TRUE(fs::exists(dir_ / "s.speed.gp"));
+}
+
+TEST_F(StabilityMap, ReportsOfASpeedStudyAddTheSpeedPlotBesideTheMap) {
+  fake_gnuplot("out=$(sed -n 's/^set output \"\\(.*\\)\"$/\\1/p')\n: > \"$out\"\n");
+  const Study study = speed_grid();
+  const StudyTable table(study);
+  const StudyReports reports = write_study_reports(study, table, speed_rows(study, table), (dir_ / "s.csv").string());
+  EXPECT_EQ(reports.written,
+            (std::vector<std::string>{(dir_ / "s.md").string(), (dir_ / "s.png").string(), (dir_ / "s.gp").string(),
+                                      (dir_ / "s.speed.png").string(), (dir_ / "s.speed.gp").string()}));
+  EXPECT_TRUE(reports.warnings.empty());
 }
 
 }  // namespace
