@@ -2,14 +2,14 @@
 
 #include <algorithm>
 #include <charconv>
-#include <iterator>
-#include <map>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <map>
 #include <set>
 #include <sstream>
 

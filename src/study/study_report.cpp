@@ -324,23 +324,22 @@ StudyReports write_study_reports(const Study& study, const StudyTable& table, co
   const std::string md = companion_path(csv_path, ".csv", ".md");
   write_file_atomically(md, study_markdown(study, table, rows));
   reports.written.push_back(md);
-  if (study.axes.size() == 2) {
-    const std::string png = companion_path(csv_path, ".csv", ".png");
-    std::string warning = write_stability_map(study, table, rows, png);
+  // A figure drawn: the PNG and its script written, or why not.
+  auto add_figure = [&](const std::string& png, const std::string& warning) {
     if (warning.empty()) {
       reports.written.push_back(png);
       reports.written.push_back(gnuplot_script_path(png));
-    } else
+    } else {
       reports.warnings.push_back(warning);
+    }
+  };
+  if (study.axes.size() == 2) {
+    const std::string png = companion_path(csv_path, ".csv", ".png");
+    add_figure(png, write_stability_map(study, table, rows, png));
   }
   if (study.varies_speed()) {
     const std::string png = companion_path(csv_path, ".csv", ".speed.png");
-    std::string warning = write_speed_plot(study, table, rows, png);
-    if (warning.empty()) {
-      reports.written.push_back(png);
-      reports.written.push_back(gnuplot_script_path(png));
-    } else
-      reports.warnings.push_back(warning);
+    add_figure(png, write_speed_plot(study, table, rows, png));
   }
   return reports;
 }

@@ -132,6 +132,13 @@ class StabilityMap : public StudyDirectory {
     ::chmod(script.c_str(), 0755);
     ::setenv("PATH", ((dir_ / "bin").string() + ":" + saved_path_).c_str(), 1);
   }
+  // gnuplot that keeps the script it is fed (bin/script.gp) and leaves an empty figure where it says.
+  void script_keeping_gnuplot() {
+    fake_gnuplot(
+        "cat > \"$(dirname \"$0\")/script.gp\"\n"
+        "out=$(sed -n 's/^set output \"\\(.*\\)\"$/\\1/p' \"$(dirname \"$0\")/script.gp\")\n"
+        ": > \"$out\"\n");
+  }
   void no_gnuplot() { ::setenv("PATH", (dir_ / "bin").string().c_str(), 1); }
   bool any_temporary() const {
     for (const auto& entry : fs::directory_iterator(dir_))
@@ -167,10 +174,7 @@ TEST_F(StabilityMap, GnuplotGetsTheCellsAndTheMapIsRenamedIntoPlace) {
 }
 
 TEST_F(StabilityMap, EnsemblesWithSomeRunsFallenGetTheirOwnColour) {
-  fake_gnuplot(
-      "cat > \"$(dirname \"$0\")/script.gp\"\n"
-      "out=$(sed -n 's/^set output \"\\(.*\\)\"$/\\1/p' \"$(dirname \"$0\")/script.gp\")\n"
-      ": > \"$out\"\n");
+  script_keeping_gnuplot();
   const Study study = grid(3);
   const StudyTable table(study);
   EXPECT_EQ(write_stability_map(study, table, three_rows(study, table), (dir_ / "map.png").string()), "");
@@ -280,10 +284,7 @@ TEST(StudyMarkdown, AStudyWithoutCommandKeysHasNoSpeedSection) {
 }
 
 TEST_F(StabilityMap, ASpeedPlotHasALinePerModeAndTheIdealLine) {
-  fake_gnuplot(
-      "cat > \"$(dirname \"$0\")/script.gp\"\n"
-      "out=$(sed -n 's/^set output \"\\(.*\\)\"$/\\1/p' \"$(dirname \"$0\")/script.gp\")\n"
-      ": > \"$out\"\n");
+  script_keeping_gnuplot();
   const Study study = speed_grid();
   const StudyTable table(study);
   const std::string png = (dir_ / "s.speed.png").string();
