@@ -28,6 +28,7 @@
 #include "hopsim/render/frame_recorder.hpp"
 #include "hopsim/run/robot_registry.hpp"
 #include "hopsim/spec/robot_spec.hpp"
+#include "hopsim/run/push.hpp"
 #include "hopsim/run/run.hpp"
 #include "hopsim/run/summary.hpp"
 #include "hopsim/run/telemetry.hpp"
@@ -55,6 +56,7 @@ struct Options {
   std::vector<double> velocity;
   std::vector<double> target;
   std::vector<std::string> waypoints;  // "X,Y" each
+  std::vector<std::string> pushes;     // "AT_S,FX,FY,FZ,DURATION_S" each
   std::vector<std::string> sets;
   std::string csv_path;
   std::string summary_json_path;
@@ -355,12 +357,15 @@ int run(const RobotEntry& program, const Options& o) {
     throw InputError("--perturb-seed " + std::to_string(*o.perturb_seed) + ": must be a whole number >= 0");
   const MotionCommand command = motion_command(o, spec);
   const CommandSchedule schedule = o.commands_path.empty() ? CommandSchedule{} : load_command_schedule(o.commands_path, spec);
+  std::vector<Push> pushes;
+  for (const std::string& text : o.pushes) pushes.push_back(parse_push_option(text, spec.dim));
   const FrameRecorderOptions frames = frame_options(o, spec);
   check_window_options(o, frames);
   if (!o.replay_path.empty() && !frames.records() && !o.window)
     throw InputError("--replay: give --frames DIR and/or --video FILE.mp4 to render the log into, or --window");
   if (!o.replay_path.empty() && !o.commands_path.empty())
     throw InputError("--commands: not with --replay (a replay runs no physics)");
+  if (!o.replay_path.empty() && !o.pushes.empty()) throw InputError("--push: not with --replay (a replay runs no physics)");
   if (!o.replay_path.empty()) check_replay_log(o.replay_path, spec);
   if (frames.records()) FrameRecorder::validate(frames);  // may create the frames directory: inputs are valid
   // Opened before any output exists: without a display nothing is left behind.
@@ -373,6 +378,7 @@ int run(const RobotEntry& program, const Options& o) {
   RunRequest request;
   request.command = command;
   request.schedule = schedule;
+  request.pushes = pushes;
   if (o.perturb_seed) request.initial = perturbed_start(spec.dim, static_cast<std::uint64_t>(*o.perturb_seed), o.perturb_amplitude);
   if (!program.kind.gaits.empty()) request.gait = o.gait;
   request.duration_s = o.duration;
@@ -472,6 +478,9 @@ int run_robot_program(const std::string& name, int argc, char** argv) {
   app.add_option("--target", o.target, "run to the point X,Y (m) instead of at a speed")->delimiter(',')->expected(2);
   app.add_option("--waypoint", o.waypoints,
                  "3D: run through the point X,Y (m) at --speed; repeat for a path in order; the robot stops on the last")
+      ->take_all();
+  app.add_option("--push", o.pushes,
+                 "push the body: AT_S,FX,FY,FZ,DURATION_S (s, N world frame, s; repeatable; 2D: FY = 0)")
       ->take_all();
   app.add_option("--set", o.sets, "override a robot-file key, KEY=VALUE (repeatable), e.g. controller.ks=2600")
       ->take_all();

@@ -251,6 +251,8 @@ BodyPoses HopperModel::poses() const {
   return out;
 }
 
+void HopperModel::apply_body_force(const Vec3& force) { dBodyAddForce(ode_->body, force.x(), force.y(), force.z()); }
+
 Vec3 HopperModel::body_linear_velocity() const {
   const dReal* v = dBodyGetLinearVel(ode_->body);
   return {v[0], v[1], v[2]};

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 #include <sstream>
+#include <string_view>
 
 #include "hopsim/core/errors.hpp"
 #include "hopsim/io/input_file.hpp"
@@ -32,8 +33,42 @@ const TomlSchema& entry_schema() {
       {"waypoints", VectorList, "m", "3D only: a path [[x, y], ...] run at speed, stopping on the last", any_finite(),
        {}, {}, 2},
       {"track", Boolean, "", "tracking mode on or off from here (default: the robot file's controller.track)"},
+      {"push", Section, "", "a push from at_s: { force_n = [fx, fy, fz], duration_s = d }"},
   });
   return schema;
+}
+
+const TomlSchema& push_schema() {
+  static const TomlSchema schema({
+      {"force_n", Vector, "N", "force on the body's centre, world frame", closed(-kMaxPushForce, kMaxPushForce), {}, {}, 3},
+      {"duration_s", Number, "s", "how long it pushes", positive(), closed(1e-6, kMaxPushDuration)},
+  });
+  return schema;
+}
+
+Push read_push(const toml::node& node, double at_s, const std::string& where, int dim, const ValueOrigin& origin) {
+  const std::string key = where + ".push";
+  const toml::table* table = node.as_table();
+  if (!table) origin.fail(key, "expected a table { force_n = [fx, fy, fz], duration_s = d }");
+  push_schema().check_known_keys(*table, origin, " in " + key);
+  Push push;
+  push.at_s = at_s;
+  for (const char* name : {"force_n", "duration_s"}) {
+    KeyRule rule = *push_schema().find(name);
+    rule.key = key + "." + name;
+    const toml::node* value = table->get(name);
+    if (!value) origin.fail(rule.key, "missing (expected " + rule.describe_allowed() + ")");
+    if (std::string_view(name) == "force_n") {
+      const std::vector<double> f = read_vector(*value, rule, origin);
+      push.force = {f[0], f[1], f[2]};
+      if (dim == 2 && f[1] != 0)
+        origin.fail(rule.key, "the y force must be 0 for a 2D robot (it moves in the x-z plane), got " +
+                                  message_decimal(f[1]));
+    } else {
+      push.duration_s = read_number(*value, rule, origin);
+    }
+  }
+  return push;
 }
 
 // The entry's rule with its key as the message names it ("command[2].speed").
@@ -71,8 +106,14 @@ TimedCommand read_entry(const toml::table& entry, const std::string& where, cons
   const toml::node* waypoints = entry.get("waypoints");
   const toml::node* heading = entry.get("heading_deg");
   const toml::node* turn_rate = entry.get("turn_rate_deg_s");
-  if (!speed && !velocity && !waypoints)
+  if (const toml::node* push = entry.get("push")) timed.push = read_push(*push, timed.at_s, where, spec.dim, origin);
+  if (!speed && !velocity && !waypoints) {
+    if (timed.push && !heading && !turn_rate && !entry.get("track")) {
+      timed.sets_command = false;  // a push alone: the command in force goes on
+      return timed;
+    }
     origin.fail(where, "give speed, velocity or waypoints besides at_s");
+  }
   if (speed && velocity) origin.fail(where, "give either speed or velocity, not both");
   if (waypoints) {
     only_3d("waypoints");

@@ -70,6 +70,9 @@ RunOutcome run_simulation(const RobotSpec& spec, const RunRequest& request, Step
   RunOutcome outcome;
   const auto start = std::chrono::steady_clock::now();
   size_t commands_applied = 0;
+  std::vector<Push> pushes = request.pushes;
+  for (const TimedCommand& timed : request.schedule)
+    if (timed.push) pushes.push_back(*timed.push);
   while (sim.steps() < total_steps) {
     if (stop_requested && stop_requested()) {
       outcome.interrupted = true;
@@ -77,9 +80,11 @@ RunOutcome run_simulation(const RobotSpec& spec, const RunRequest& request, Step
     }
     const size_t started = commands_started(request.schedule, sim.steps(), spec.sim.step);
     if (started > commands_applied) {
+      for (size_t i = commands_applied; i < started; ++i)
+        if (request.schedule[i].sets_command) sim.set_command(request.schedule[i].command);
       commands_applied = started;
-      sim.set_command(request.schedule[started - 1].command);
     }
+    if (!pushes.empty()) sim.set_push_force(push_force_at(pushes, sim.steps(), spec.sim.step));
     if (live_command)
       if (const std::optional<MotionCommand> command = live_command()) sim.set_command(*command);
     if (!sim.step(&observers)) break;

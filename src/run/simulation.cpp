@@ -47,6 +47,7 @@ bool Simulation::advance(StepObserver* observer) {
   if (observer) observer->on_step(*this);
   if (fall_.fell) return false;  // the model discards the step's contacts itself
   model_.apply(output_.command);
+  if (push_force_ != Vec3::Zero()) model_.apply_body_force(push_force_);
   model_.step();
   ++steps_;
   return true;

@@ -55,6 +55,9 @@ std::vector<TelemetryColumn> telemetry_columns(int leg_count) {
     add(c, std::string("p_des_") + axes[a], "m", "desired contact position (flight)",
         [a](const StepView& v) { return v.trace.foot_placement[a]; });
   }
+  for (int a = 0; a < 3; ++a)
+    add(c, std::string("push_f") + axes[a], "N", "outside force on the body's centre (a push; world frame)",
+        [a](const StepView& v) { return v.push_force[a]; });
   add(c, "leg_state", "", "leg-state machine state (1-4; 0 for the monopod)",
       [](const StepView& v) { return static_cast<double>(v.trace.leg_state); });
   add(c, "heading_des", "rad", "the command's heading (the quadruped's body turns to it)",
@@ -122,7 +125,7 @@ TelemetryWriter::TelemetryWriter(std::FILE* out, int leg_count)
 
 void TelemetryWriter::on_step(const Simulation& sim) {
   const BodyPoses poses = sim.poses();
-  const StepView view{sim.sensors(), sim.estimate(), sim.command(), sim.trace(), poses};
+  const StepView view{sim.sensors(), sim.estimate(), sim.command(), sim.trace(), poses, sim.push_force()};
   row_.clear();
   for (size_t i = 0; i < columns_.size(); ++i) {
     if (i) row_ += ',';

@@ -48,6 +48,8 @@ TEST_F(MonopodCli, RejectsBadOptionsBeforeWritingAnything) {
   expect_rejected("--dim 3 --turn-rate -31",
                   "--turn-rate -31: must be within [-30, 30] deg/s (controller.turn_rate_limit_deg_s of");
   expect_rejected("--waypoint 1,1", "--waypoint: only for 3D robots");
+  expect_rejected("--push 1,10,0,0", "--push 1,10,0,0: expected AT_S,FX,FY,FZ,DURATION_S");
+  expect_rejected("--push 1,10,5,0,0.1", "--push 1,10,5,0,0.1: FY must be 0 for a 2D robot");
   expect_rejected("--dim 3 --waypoint 1,x", "--waypoint 1,x: expected X,Y in m (two finite numbers)");
   expect_rejected("--dim 3 --waypoint 1,1 --target 1,1", "--waypoint: not with --target");
   expect_rejected("--dim 3 --waypoint 1,1 --heading 10", "--heading: not with --waypoint");

@@ -34,6 +34,8 @@ class HopperModel {
   void collide();
   Sensors read_sensors(double time) const;
   void apply(const Command& command);
+  // An outside force on the body's centre (N, world frame) for the next step (a push).
+  void apply_body_force(const Vec3& force);
   // Integrates one sim.step with this step's contacts, then discards them.
   void step();
 

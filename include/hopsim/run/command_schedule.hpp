@@ -6,7 +6,9 @@
 //                               program's default speed), stopping on the last
 // and, besides, 3D: heading_deg (the direction of travel from +x) and
 // turn_rate_deg_s (from at_s on), not with waypoints; any robot: track
-// (tracking mode on or off). Each entry is a whole command: what it leaves
+// (tracking mode on or off); and push = { force_n = [FX, FY, FZ],
+// duration_s = D } (run/push.hpp), alone or with a command. Each entry that
+// gives a speed, velocity or waypoints is a whole command: what it leaves
 // out takes its default (heading 0, no turn, the robot file's
 // controller.track). An entry holds from its at_s until the next one's;
 // before the first, the program's own command runs. Times rise strictly;
@@ -15,16 +17,20 @@
 // within controller.turn_rate_limit_deg_s.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "hopsim/control/controller.hpp"
+#include "hopsim/run/push.hpp"
 
 namespace hopsim {
 
 struct TimedCommand {
   double at_s = 0;  // s
   MotionCommand command;
+  bool sets_command = true;  // false: an entry that only pushes leaves the command in force
+  std::optional<Push> push;  // starts at at_s
 };
 
 using CommandSchedule = std::vector<TimedCommand>;

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "hopsim/run/command_schedule.hpp"
 #include "hopsim/run/simulation.hpp"
@@ -17,6 +18,7 @@ namespace hopsim {
 struct RunRequest {
   MotionCommand command;    // from the start
   CommandSchedule schedule;  // timed commands that replace it (may be empty)
+  std::vector<Push> pushes;  // besides the schedule's
   InitialConditions initial;
   std::string gait;         // quadruped only; empty otherwise
   double duration_s = 10;   // planned; statistics cover its second half

@@ -40,6 +40,10 @@ class Simulation {
   bool step(StepObserver* observer = nullptr);
   // The controller follows this command from the next step on.
   void set_command(const MotionCommand& command) { controller_->set_command(command); }
+  // An outside force on the body's centre (N, world frame) from the next step
+  // on, until changed (a push; zero: none).
+  void set_push_force(const Vec3& force) { push_force_ = force; }
+  const Vec3& push_force() const { return push_force_; }
 
   double time() const { return static_cast<double>(steps_) * spec_.sim.step; }  // s
   long steps() const { return steps_; }
@@ -64,6 +68,7 @@ class Simulation {
   Sensors sensors_;
   ControllerOutput output_;
   FallInfo fall_;
+  Vec3 push_force_ = Vec3::Zero();
   long steps_ = 0;
 };
 

@@ -19,6 +19,7 @@ struct StepView {
   const Command& command;
   const ControllerTrace& trace;
   const BodyPoses& poses;
+  const Vec3& push_force;  // N, world frame
 };
 
 struct TelemetryColumn {

@@ -112,8 +112,41 @@ TEST(CommandSchedule, SteeringMistakesNameTheKey) {
                 spatial.source + "), got 0.95");
 }
 
+TEST(CommandSchedule, PushesAloneOrWithACommand) {
+  const RobotSpec spec = test::shipped_robot("quadruped3d.toml");
+  const CommandSchedule s = parse_command_schedule(
+      "[[command]]\nat_s = 2\npush = { force_n = [30, -10, 0], duration_s = 0.1 }\n"
+      "[[command]]\nat_s = 5\nspeed = 0.4\npush = { force_n = [0, 0, 50], duration_s = 0.2 }\n",
+      "cmds.toml", spec);
+  ASSERT_EQ(s.size(), 2u);
+  EXPECT_FALSE(s[0].sets_command) << "a push alone leaves the command in force";
+  ASSERT_TRUE(s[0].push.has_value());
+  EXPECT_EQ(s[0].push->at_s, 2);
+  EXPECT_EQ(s[0].push->force, Vec3(30, -10, 0));
+  EXPECT_EQ(s[0].push->duration_s, 0.1);
+  EXPECT_TRUE(s[1].sets_command);
+  EXPECT_EQ(s[1].command.velocity, Vec2(0.4, 0));
+  EXPECT_EQ(s[1].push->force, Vec3(0, 0, 50));
+  const RobotSpec planar = test::shipped_robot("monopod2d.toml");
+  EXPECT_EQ(error_of("[[command]]\nat_s = 0\npush = { force_n = [1, 2, 0], duration_s = 0.1 }\n", planar),
+            "cmds.toml: command[1].push.force_n: the y force must be 0 for a 2D robot (it moves in the x-z plane), got 2");
+  EXPECT_EQ(error_of("[[command]]\nat_s = 0\npush = { force_n = [1, 0, 0] }\n", planar)
+                .rfind("cmds.toml: command[1].push.duration_s: missing", 0),
+            0u);
+  EXPECT_EQ(error_of("[[command]]\nat_s = 0\npush = { force_n = [1, 0, 0], duration_s = 0.1, at = 1 }\n", planar)
+                .rfind("cmds.toml: at: unknown key in command[1].push", 0),
+            0u);
+  EXPECT_EQ(error_of("[[command]]\nat_s = 0\npush = 5\n", planar).rfind("cmds.toml: command[1].push: expected a table", 0),
+            0u);
+  EXPECT_EQ(error_of("[[command]]\nat_s = 0\npush = { force_n = [1, 0], duration_s = 0.1 }\n", planar)
+                .rfind("cmds.toml: command[1].push.force_n:", 0),
+            0u);
+}
+
 TEST(CommandsStarted, AnEntryStartsAtTheStepThatReachesItsTime) {
-  const CommandSchedule s = {{1.0, {}}, {8.0, {}}};
+  CommandSchedule s(2);
+  s[0].at_s = 1.0;
+  s[1].at_s = 8.0;
   EXPECT_EQ(commands_started(s, 0, 0.005), 0u);
   EXPECT_EQ(commands_started(s, 199, 0.005), 0u);
   EXPECT_EQ(commands_started(s, 200, 0.005), 1u);
