@@ -21,6 +21,7 @@ VelocityTargets SpeedLoop::update(const MotionCommand& command, const Estimate& 
   // turns what the loop has learnt with it and is not slowed by the ramp.
   const bool tracking = command.track.value_or(gains_.track);
   VelocityTargets targets;
+  targets.tracking = tracking;
   targets.frame = guidance_.update(command, estimate.position, estimate.time, gains_.speed_limit(tracking));
   const double heading = targets.frame.heading;
   const Vec2& commanded = targets.frame.velocity;
@@ -47,6 +48,7 @@ void SpeedLoop::trace(const VelocityTargets& targets, ControllerTrace& trace) {
   trace.heading_desired = targets.frame.heading;
   trace.waypoint = targets.frame.waypoint;
   trace.cross_track = targets.frame.cross_track;
+  trace.tracking = targets.tracking;
 }
 
 }  // namespace hopsim

@@ -57,7 +57,8 @@ RunOutcome run_simulation(const RobotSpec& spec, const RunRequest& request, Step
 
 RunOutcome run_simulation(const RobotSpec& spec, const RunRequest& request, StepObserver* extra,
                           const std::function<bool()>& stop_requested,
-                          const std::function<std::optional<MotionCommand>()>& live_command) {
+                          const std::function<std::optional<MotionCommand>()>& live_command,
+                          const std::function<std::optional<Push>()>& live_push) {
   Simulation sim(spec, request.command, request.initial, request.gait);
   RunStatistics statistics(request.duration_s / 2, spec.leg_count());
   const bool tracking = tracks(spec, request);
@@ -84,6 +85,11 @@ RunOutcome run_simulation(const RobotSpec& spec, const RunRequest& request, Step
         if (request.schedule[i].sets_command) sim.set_command(request.schedule[i].command);
       commands_applied = started;
     }
+    if (live_push)
+      if (std::optional<Push> push = live_push()) {
+        push->at_s = sim.time();
+        pushes.push_back(*push);
+      }
     if (!pushes.empty()) sim.set_push_force(push_force_at(pushes, sim.steps(), spec.sim.step));
     if (live_command)
       if (const std::optional<MotionCommand> command = live_command()) sim.set_command(*command);

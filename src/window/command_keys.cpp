@@ -54,6 +54,12 @@ std::optional<MotionCommand> command_after(const MotionCommand& command, WindowA
   }
 }
 
+Push push_for_key(double robot_mass_kg, double body_yaw, int dim, double at_s) {
+  const double force = kPushKeyImpulsePerKg * robot_mass_kg / kPushKeyDuration;
+  const Vec2 direction = dim == 3 ? rotate_about_z(Vec2(0, 1), body_yaw) : Vec2(1, 0);
+  return {at_s, {force * direction.x(), force * direction.y(), 0}, kPushKeyDuration};
+}
+
 std::string command_change_message(const MotionCommand& command, WindowAction action, const CommandLimits& limits) {
   switch (action) {
     case WindowAction::SpeedUp:

@@ -27,6 +27,7 @@ WindowAction action_for_key(char key, bool ctrl) {
     case '+': case '=': return WindowAction::Faster;
     case '-': return WindowAction::Slower;
     case 't': return WindowAction::ToggleTracking;
+    case 'p': return WindowAction::Push;
     default: return WindowAction::None;
   }
 }
@@ -57,6 +58,7 @@ std::vector<std::string> window_help_lines() {
       "up / down      speed command +-0.1 m/s",
       "left / right   heading +-15 deg (3D)",
       "t              tracking mode on / off",
+      "p              push the body to its left (2D: forward)",
       "i              status lines;  h  this help",
   };
 }

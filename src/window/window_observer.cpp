@@ -16,6 +16,8 @@ RunStatus run_status(const Simulation& sim) {
   const Vec2& command = sim.trace().velocity_desired;
   status.speed_command = std::hypot(command[0], command[1]);
   status.heading = estimate.angles.yaw * 180 / std::numbers::pi;
+  status.gait = sim.spec().gait;
+  status.tracking = sim.trace().tracking;
   status.fell = sim.fall().fell;
   status.fall_reason = sim.fall().reason;
   return status;

@@ -23,8 +23,10 @@ std::vector<std::string> overlay_lines(const RunStatus& run, const ViewStatus& v
     lines.push_back(formatted("CANNOT KEEP UP: running at x%.2f of real time, asked x%.3g", view.achieved_factor,
                               view.target_factor));
   if (run.has_motion) {
-    lines.push_back(formatted("speed %.2f m/s (command %.2f)   heading %.1f deg", run.speed, run.speed_command,
-                              run.heading));
+    std::string motion = formatted("speed %.2f m/s (command %.2f%s)   heading %.1f deg", run.speed,
+                                   run.speed_command, run.tracking ? ", tracking" : "", run.heading);
+    if (!run.gait.empty()) motion += "   gait " + run.gait;
+    lines.push_back(motion);
   }
   std::string modes;
   if (view.paused) modes += "PAUSED (Ctrl-P runs, Ctrl-O steps)   ";

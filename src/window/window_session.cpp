@@ -1,6 +1,7 @@
 #include "hopsim/window/window_session.hpp"
 
 #include <algorithm>
+#include <numbers>
 #include <filesystem>
 #include <optional>
 
@@ -46,6 +47,12 @@ WindowSession::WindowSession(const WindowOptions& options)
 std::optional<MotionCommand> WindowSession::take_command() {
   std::optional<MotionCommand> taken;
   taken.swap(pending_command_);
+  return taken;
+}
+
+std::optional<Push> WindowSession::take_push() {
+  std::optional<Push> taken;
+  taken.swap(pending_push_);
   return taken;
 }
 
@@ -115,6 +122,7 @@ void WindowSession::act(WindowAction action, const Scene& scene) {
       verdict_ = WindowVerdict::Restart;
       live_command_ = options_.command;  // the run starts again with its own command
       pending_command_.reset();
+      pending_push_.reset();
       break;
     case WindowAction::ToggleFollow: {
       // The view stays where it is; only what it is relative to changes.
@@ -130,6 +138,15 @@ void WindowSession::act(WindowAction action, const Scene& scene) {
       const double factor = pacer_.factor() * (action == WindowAction::Faster ? 2 : 0.5);
       pacer_.set_factor(std::clamp(factor, kMinFactor, kMaxFactor), last_t_, now());
       std::fprintf(options_.messages, "real-time factor %s\n", shortest_decimal(pacer_.factor()).c_str());
+      std::fflush(options_.messages);
+      break;
+    }
+    case WindowAction::Push: {
+      view_changed_ = false;
+      pending_push_ = push_for_key(options_.robot_mass, last_yaw_, options_.dim, 0);
+      const double impulse = pending_push_->force.norm() * pending_push_->duration_s;
+      std::fprintf(options_.messages, "push %s N s %s\n", shortest_decimal(impulse).c_str(),
+                   options_.dim == 3 ? "to the left" : "forward");
       std::fflush(options_.messages);
       break;
     }
@@ -217,6 +234,7 @@ WindowVerdict WindowSession::offer(double t, const std::function<Scene()>& scene
   verdict_ = WindowVerdict::Continue;
   const bool restarted = t < last_t_;
   last_t_ = t;
+  last_yaw_ = status.heading * std::numbers::pi / 180;
   double wall = now();
   if (restarted || frames_ == 0) pacer_.anchor(t, wall);
 

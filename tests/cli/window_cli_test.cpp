@@ -196,6 +196,24 @@ class WindowCli : public ProgramCli {
     return lines;
   }
 
+  // One column of a telemetry CSV, by name, row by row (empty when it has none).
+  static std::vector<double> column_of(const std::string& csv, const std::string& name) {
+    const std::vector<std::string> rows = lines_of(csv);
+    if (rows.empty()) return {};
+    std::vector<std::string> header;
+    for (std::stringstream names(rows[0]); names.good();) header.emplace_back(), std::getline(names, header.back(), ',');
+    const size_t column = std::find(header.begin(), header.end(), name) - header.begin();
+    if (column == header.size()) return {};
+    std::vector<double> values;
+    for (size_t i = 1; i < rows.size(); ++i) {
+      std::stringstream cells(rows[i]);
+      std::string cell;
+      for (size_t c = 0; c <= column; ++c) std::getline(cells, cell, ',');
+      values.push_back(std::stod(cell));
+    }
+    return values;
+  }
+
   std::string display_;
   std::string window_id_;
   pid_t xvfb_pid_ = 0;
@@ -450,19 +468,11 @@ TEST_F(WindowCli, ArrowKeysAndTChangeTheCommandTheRunFollows) {
   ASSERT_EQ(wait_exit(), 0) << slurp(dir_ / "err.txt");
   EXPECT_EQ(slurp(dir_ / "out.txt").find("heading "), std::string::npos);
   // The log shows the run following each command from the step after its key.
-  const std::vector<std::string> rows = lines_of(slurp(dir_ / "window.csv"));
-  ASSERT_GT(rows.size(), 2u);
-  std::vector<std::string> header;
-  for (std::stringstream names(rows[0]); names.good();) header.emplace_back(), std::getline(names, header.back(), ',');
-  const size_t column = std::find(header.begin(), header.end(), "v_des_x") - header.begin();
-  ASSERT_LT(column, header.size());
+  const std::vector<double> v_des_x = column_of(slurp(dir_ / "window.csv"), "v_des_x");
+  ASSERT_GT(v_des_x.size(), 2u);
   std::vector<double> commands;  // v_des_x as it changes
-  for (size_t i = 1; i < rows.size(); ++i) {
-    std::stringstream cells(rows[i]);
-    std::string cell;
-    for (size_t c = 0; c <= column; ++c) std::getline(cells, cell, ',');
-    if (commands.empty() || std::stod(cell) != commands.back()) commands.push_back(std::stod(cell));
-  }
+  for (double v : v_des_x)
+    if (commands.empty() || v != commands.back()) commands.push_back(v);
   ASSERT_GE(commands.size(), 4u);
   EXPECT_EQ(commands[0], 1.2);
   EXPECT_EQ(commands[1], 1.1);
@@ -472,6 +482,21 @@ TEST_F(WindowCli, ArrowKeysAndTChangeTheCommandTheRunFollows) {
   // Tracking on: v_des_x becomes the ramped command, from the robot's speed
   // toward 0.9 (in thesis mode it would stay 0.9 to the end).
   EXPECT_NE(at_09 + 1, commands.end());
+}
+
+TEST_F(WindowCli, PPushesTheRobotAndTheLogShowsTheForce) {
+  start_xvfb(320, 240);
+  start_program({"--window", "--size", "320x240", "--duration", "600", "--csv", "window.csv"});
+  // The 2D monopod, 13.7 kg: 0.2 N s per kg over 0.1 s, forward.
+  key("p");
+  EXPECT_EQ(wait_for_line("push ", " N s forward"), "2.74");
+  std::this_thread::sleep_for(300ms);
+  key("ctrl+x");
+  ASSERT_EQ(wait_exit(), 0) << slurp(dir_ / "err.txt");
+  const std::vector<double> force = column_of(slurp(dir_ / "window.csv"), "push_fx");
+  const long pushed_steps = std::count_if(force.begin(), force.end(), [](double f) { return std::abs(f - 27.4) < 1e-9; });
+  EXPECT_EQ(pushed_steps, 20) << "0.1 s of 5 ms steps at 27.4 N";
+  EXPECT_EQ(std::count(force.begin(), force.end(), 0.0) + pushed_steps, static_cast<long>(force.size()));
 }
 
 TEST_F(WindowCli, LeftAndRightTurnA3DRobotsHeading) {

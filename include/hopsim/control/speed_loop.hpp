@@ -29,6 +29,7 @@ struct VelocityTargets {
   Vec2 desired = Vec2::Zero();    // m/s, v_des: the command within the speed limit (tracking: ramped)
   Vec2 placement = Vec2::Zero();  // m/s, what foot placement aims at: v_des, or v_des + I when tracking
   CommandFrame frame;             // heading, its rate, path progress
+  bool tracking = false;          // the speed loop in force
 };
 
 // A run's speed loop: the integral between steps. In thesis mode

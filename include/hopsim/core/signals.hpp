@@ -91,6 +91,7 @@ struct ControllerTrace {
   double heading_desired = 0;            // rad, the command's frame (the quadruped's body turns to it)
   int waypoint = -1;                     // index of the waypoint a path runs to; -1 without a path or once on its last point
   double cross_track = 0;                // m, off the path's segment (left positive); 0 without a path
+  bool tracking = false;                 // tracking mode's speed loop in force
   Vec2 foot_placement = Vec2::Zero();    // m, desired contact position p_des (x, y)
   int leg_state = 0;                     // biped/quadruped state 1..4; 0 for the monopod
 };

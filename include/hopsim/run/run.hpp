@@ -38,9 +38,11 @@ RunOutcome run_simulation(const RobotSpec& spec, const RunRequest& request, Step
 // or an interactive window's quit or restart).
 // live_command, asked before each step (after the schedule), may hand the
 // run a new command (the window's command keys).
+// live_push, asked likewise, may start a push now (the window's p).
 RunOutcome run_simulation(const RobotSpec& spec, const RunRequest& request, StepObserver* extra,
                           const std::function<bool()>& stop_requested,
-                          const std::function<std::optional<MotionCommand>()>& live_command = {});
+                          const std::function<std::optional<MotionCommand>()>& live_command = {},
+                          const std::function<std::optional<Push>()>& live_push = {});
 
 // Small seeded random spin of the resting start: uniform in +-amplitude
 // (rad/s) about y only for planar robots, about all three axes in 3D.

@@ -121,6 +121,8 @@ struct RobotSpec {
   RenderSpec render;
 
   int leg_count() const { return static_cast<int>(hips.size()); }
+  // kg, body, legs and sliders together.
+  double total_mass() const { return body.mass + leg_count() * (leg.mass + slider.mass); }
   // r of eq. 2.2: leg length plus the slider's maximum position.
   double placement_radius() const { return leg.length + slider.upper_stop; }
 };

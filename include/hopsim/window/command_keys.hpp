@@ -7,12 +7,17 @@
 #include <string>
 
 #include "hopsim/control/controller.hpp"
+#include "hopsim/run/push.hpp"
 #include "hopsim/window/window_keys.hpp"
 
 namespace hopsim {
 
 inline constexpr double kSpeedKeyStep = 0.1;   // m/s per press
 inline constexpr double kHeadingKeyStep = 15;  // deg per press
+// p's push: 0.2 N s per kg of robot (0.2 m/s on the whole robot; the 2D
+// monopod survives 4 N s, 0.3 per kg: README, Pushes) over 0.1 s.
+inline constexpr double kPushKeyImpulsePerKg = 0.2;  // N s/kg
+inline constexpr double kPushKeyDuration = 0.1;      // s
 
 struct CommandLimits {
   double max_speed = 0;        // m/s, thesis mode's limit (controller.max_speed)
@@ -28,6 +33,10 @@ struct CommandLimits {
 // that cannot act (turning a 2D robot; speed or heading of a --target run).
 std::optional<MotionCommand> command_after(const MotionCommand& command, WindowAction action,
                                            const CommandLimits& limits);
+
+// p's push from at_s: to the body's left (world frame, from its yaw) in 3D,
+// forward (+x) in 2D, where the robot cannot move sideways.
+Push push_for_key(double robot_mass_kg, double body_yaw, int dim, double at_s);
 
 // What a command key changed, for the window's messages:
 // "speed command 0.9 m/s", "heading 15 deg", "tracking on".

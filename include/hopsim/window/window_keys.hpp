@@ -27,6 +27,7 @@ enum class WindowAction {
   TurnLeft,            // arrow left: the heading (3D)
   TurnRight,           // arrow right
   ToggleTracking,      // t: tracking mode on and off
+  Push,                // p: a push on the body (command_keys: push_for_key)
 };
 
 enum class ArrowKey { Up, Down, Left, Right };

@@ -13,6 +13,8 @@ struct RunStatus {
   double speed = 0;           // m/s, horizontal speed of the body (estimate)
   double speed_command = 0;   // m/s, magnitude of the commanded horizontal velocity
   double heading = 0;         // deg, body yaw
+  std::string gait;           // the quadruped's; empty for the other robots
+  bool tracking = false;      // tracking mode in force
   bool fell = false;
   std::string fall_reason;    // what ended the run, when fell
 };

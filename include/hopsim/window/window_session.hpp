@@ -38,6 +38,8 @@ struct WindowOptions {
   const volatile std::sig_atomic_t* interrupt = nullptr;  // non-zero: stop waiting (a signal came)
   MotionCommand command;          // the run's command at the start: what the command keys change
   CommandLimits command_limits;
+  double robot_mass = 0;          // kg, the whole robot's: p's push is in proportion to it
+  int dim = 3;                    // the robot's: p pushes sideways in 3D, forward in 2D
 };
 
 enum class WindowVerdict { Continue, Restart, Quit };
@@ -67,6 +69,8 @@ class WindowSession {
   // The command the keys set since the last call, if any: the run follows it
   // from its next step. The session only proposes; the run applies.
   std::optional<MotionCommand> take_command();
+  // The push p asked for since the last call, if any (its at_s is 0: the run starts it now).
+  std::optional<Push> take_push();
 
   // Writes the frames Ctrl-W queued; rethrows the writer's error.
   WindowStats finish();
@@ -111,6 +115,8 @@ class WindowSession {
   bool writing_frames_ = false;
   MotionCommand live_command_;                    // the command as the keys left it
   std::optional<MotionCommand> pending_command_;  // set by a key, not yet taken by the run
+  std::optional<Push> pending_push_;              // set by p, not yet taken by the run
+  double last_yaw_ = 0;                           // rad, the body's in the last state offered
 };
 
 }  // namespace hopsim

@@ -23,6 +23,9 @@ std::string error_of(const std::string& text, const RobotSpec& spec) {
   return "";
 }
 
+// Messages that end in the schema's own wording are checked by their start.
+#define EXPECT_PREFIX(text, prefix) EXPECT_EQ((text).substr(0, std::string(prefix).size()), prefix)
+
 TEST(CommandSchedule, EntriesInTimeOrderWithSpeedOrVelocity) {
   const RobotSpec spec = test::shipped_robot("monopod3d.toml");
   const CommandSchedule s = parse_command_schedule(
@@ -50,12 +53,10 @@ TEST(CommandSchedule, MistakesNameTheFileTheEntryAndTheKey) {
             "cmds.toml: command[1].velocity: only for 3D robots (use speed in 2D)");
   EXPECT_EQ(error_of("[[command]]\nat_s = 0\nspeed = 0.1\nvelocity = [0.1, 0.1]\n", planar),
             "cmds.toml: command[1]: give either speed or velocity, not both");
-  EXPECT_EQ(error_of("[[command]]\nat_s = -1\nspeed = 0.1\n", planar).rfind("cmds.toml: command[1].at_s: must be >= 0", 0),
-            0u);
-  EXPECT_EQ(error_of("[[command]]\nat_s = 0\nsped = 0.1\n", planar).rfind("cmds.toml: sped: unknown key in command[1]", 0),
-            0u);
-  EXPECT_EQ(error_of("speed = 1\n", planar).rfind("cmds.toml: speed: unknown key", 0), 0u);
-  EXPECT_EQ(error_of("[[command]\n", planar).rfind("cmds.toml:1:", 0), 0u) << "syntax errors name the line";
+  EXPECT_PREFIX(error_of("[[command]]\nat_s = -1\nspeed = 0.1\n", planar), "cmds.toml: command[1].at_s: must be >= 0");
+  EXPECT_PREFIX(error_of("[[command]]\nat_s = 0\nsped = 0.1\n", planar), "cmds.toml: sped: unknown key in command[1]");
+  EXPECT_PREFIX(error_of("speed = 1\n", planar), "cmds.toml: speed: unknown key");
+  EXPECT_PREFIX(error_of("[[command]\n", planar), "cmds.toml:1:") << "syntax errors name the line";
   // In tracking mode the limit is track_max_speed, and the message says so.
   const RobotSpec tracking = test::shipped_robot("monopod2d.toml", {{"controller.track", "true"}});
   EXPECT_NE(error_of("[[command]]\nat_s = 0\nspeed = 1.2\n", tracking).find("controller.track_max_speed"),
@@ -98,14 +99,9 @@ TEST(CommandSchedule, SteeringMistakesNameTheKey) {
   EXPECT_EQ(error_of("[[command]]\nat_s = 0\nwaypoints = [[1, 1]]\nspeed = -0.2\n", spatial),
             "cmds.toml: command[1].speed: must be within [0, 1.2] m/s (controller.max_speed of " + spatial.source +
                 "), got -0.2");
-  EXPECT_EQ(error_of("[[command]]\nat_s = 0\nwaypoints = [[1, 1, 2]]\n", spatial).rfind("cmds.toml: command[1].waypoints:", 0),
-            0u);
-  EXPECT_EQ(error_of("[[command]]\nat_s = 0\nspeed = 0.5\nheading_deg = 400\n", spatial)
-                .rfind("cmds.toml: command[1].heading_deg: must be", 0),
-            0u);
-  EXPECT_EQ(error_of("[[command]]\nat_s = 0\nspeed = 0.5\ntrack = 1\n", spatial)
-                .rfind("cmds.toml: command[1].track: must be true or false", 0),
-            0u);
+  EXPECT_PREFIX(error_of("[[command]]\nat_s = 0\nwaypoints = [[1, 1, 2]]\n", spatial), "cmds.toml: command[1].waypoints:");
+  EXPECT_PREFIX(error_of("[[command]]\nat_s = 0\nspeed = 0.5\nheading_deg = 400\n", spatial), "cmds.toml: command[1].heading_deg: must be");
+  EXPECT_PREFIX(error_of("[[command]]\nat_s = 0\nspeed = 0.5\ntrack = 1\n", spatial), "cmds.toml: command[1].track: must be true or false");
   // An entry's own track sets the limit its speed is checked against.
   EXPECT_EQ(error_of("[[command]]\nat_s = 0\nspeed = 0.95\ntrack = true\n", spatial),
             "cmds.toml: command[1].speed: must be within [-0.9, 0.9] m/s (controller.track_max_speed of " +
@@ -130,17 +126,10 @@ TEST(CommandSchedule, PushesAloneOrWithACommand) {
   const RobotSpec planar = test::shipped_robot("monopod2d.toml");
   EXPECT_EQ(error_of("[[command]]\nat_s = 0\npush = { force_n = [1, 2, 0], duration_s = 0.1 }\n", planar),
             "cmds.toml: command[1].push.force_n: the y force must be 0 for a 2D robot (it moves in the x-z plane), got 2");
-  EXPECT_EQ(error_of("[[command]]\nat_s = 0\npush = { force_n = [1, 0, 0] }\n", planar)
-                .rfind("cmds.toml: command[1].push.duration_s: missing", 0),
-            0u);
-  EXPECT_EQ(error_of("[[command]]\nat_s = 0\npush = { force_n = [1, 0, 0], duration_s = 0.1, at = 1 }\n", planar)
-                .rfind("cmds.toml: at: unknown key in command[1].push", 0),
-            0u);
-  EXPECT_EQ(error_of("[[command]]\nat_s = 0\npush = 5\n", planar).rfind("cmds.toml: command[1].push: expected a table", 0),
-            0u);
-  EXPECT_EQ(error_of("[[command]]\nat_s = 0\npush = { force_n = [1, 0], duration_s = 0.1 }\n", planar)
-                .rfind("cmds.toml: command[1].push.force_n:", 0),
-            0u);
+  EXPECT_PREFIX(error_of("[[command]]\nat_s = 0\npush = { force_n = [1, 0, 0] }\n", planar), "cmds.toml: command[1].push.duration_s: missing");
+  EXPECT_PREFIX(error_of("[[command]]\nat_s = 0\npush = { force_n = [1, 0, 0], duration_s = 0.1, at = 1 }\n", planar), "cmds.toml: at: unknown key in command[1].push");
+  EXPECT_PREFIX(error_of("[[command]]\nat_s = 0\npush = 5\n", planar), "cmds.toml: command[1].push: expected a table");
+  EXPECT_PREFIX(error_of("[[command]]\nat_s = 0\npush = { force_n = [1, 0], duration_s = 0.1 }\n", planar), "cmds.toml: command[1].push.force_n:");
 }
 
 TEST(CommandsStarted, AnEntryStartsAtTheStepThatReachesItsTime) {

@@ -48,6 +48,19 @@ TEST(CommandKeys, LeftAndRightTurnTheHeadingOfA3DRobotOnly) {
   EXPECT_FALSE(command_after(target, WindowAction::SpeedUp, kLimits));
 }
 
+TEST(CommandKeys, PPushesTheBodyToItsLeftOrIn2DForward) {
+  // 0.2 N s per kg over 0.1 s: 47.4 kg gives 94.8 N.
+  const Push left = push_for_key(47.4, std::numbers::pi / 2, 3, 0);  // body facing +y: its left is -x
+  EXPECT_NEAR(left.force.x(), -94.8, 1e-9);
+  EXPECT_NEAR(left.force.y(), 0, 1e-9);
+  EXPECT_EQ(left.force.z(), 0);
+  EXPECT_EQ(left.duration_s, kPushKeyDuration);
+  const Push forward = push_for_key(13.7, 1.0, 2, 2.5);
+  EXPECT_NEAR(forward.force.x(), 27.4, 1e-9) << "2D: forward whatever the yaw";
+  EXPECT_EQ(forward.force.y(), 0);
+  EXPECT_EQ(forward.at_s, 2.5);
+}
+
 TEST(CommandKeys, TTogglesTrackingAndTheLimitWithIt) {
   MotionCommand on = *command_after(forward(1.0), WindowAction::ToggleTracking, kLimits);
   EXPECT_EQ(on.track, true);

@@ -22,9 +22,9 @@ TEST(WindowKeys, CtrlKeysAreDrawstuffsAndPlainKeysThePrograms) {
       {'h', false, WindowAction::ToggleHelp},    {'i', false, WindowAction::ToggleOverlay},
       {'+', false, WindowAction::Faster},        {'=', false, WindowAction::Faster},
       {'-', false, WindowAction::Slower},
-      {'t', false, WindowAction::ToggleTracking},
+      {'t', false, WindowAction::ToggleTracking}, {'p', false, WindowAction::Push},
       // Without Ctrl, drawstuff's letters are not its commands.
-      {'x', false, WindowAction::None},          {'p', false, WindowAction::None},
+      {'x', false, WindowAction::None},          {'o', false, WindowAction::None},
       {0, false, WindowAction::None},
   };
   for (const KeyCase& c : cases)
@@ -43,7 +43,7 @@ TEST(WindowKeys, TheHelpNamesEveryKey) {
   for (const std::string& line : window_help_lines()) help += line + "\n";
   for (const char* key : {"Ctrl-T", "Ctrl-S", "Ctrl-P", "Ctrl-O", "Ctrl-V", "Ctrl-W", "Ctrl-X", "left drag",
                           "right drag", "middle drag", "r ", "s ", "f ", "h ", "i ", "+ / -", "up / down",
-                          "left / right", "t "})
+                          "left / right", "t ", "p "})
     EXPECT_NE(help.find(key), std::string::npos) << key;
 }
 

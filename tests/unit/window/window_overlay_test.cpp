@@ -30,6 +30,12 @@ TEST(WindowOverlay, ShowsTimeFactorSpeedCommandAndHeading) {
   EXPECT_NE(text.find("heading -3.0 deg"), std::string::npos) << text;
   EXPECT_EQ(text.find("FELL"), std::string::npos) << text;
   EXPECT_EQ(text.find("CANNOT KEEP UP"), std::string::npos) << text;
+  EXPECT_EQ(text.find("gait"), std::string::npos) << "no gait for a robot without one: " << text;
+  run.gait = "bound";
+  run.tracking = true;
+  const std::string quadruped = all(overlay_lines(run, view));
+  EXPECT_NE(quadruped.find("(command 1.20, tracking)"), std::string::npos) << quadruped;
+  EXPECT_NE(quadruped.find("gait bound"), std::string::npos) << quadruped;
 }
 
 TEST(WindowOverlay, SaysWhenItFellAndWhenItCannotKeepUp) {
