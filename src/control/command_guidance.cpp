@@ -84,6 +84,12 @@ CommandFrame CommandGuidance::update(const MotionCommand& command, const Vec3& p
     frame.velocity = command.desired_velocity(position, speed_limit);
     return frame;
   }
+  if (command.waypoints.empty()) {
+    // A path of no points: nothing to run to, so the robot hops in place.
+    waypoints_.clear();
+    frame.heading = heading_;
+    return frame;
+  }
   if (command.waypoints != waypoints_) {
     // A new path starts from where the robot is.
     waypoints_ = command.waypoints;

@@ -139,5 +139,12 @@ TEST(CommandGuidance, APathGoesThroughItsPointsAndStopsOnTheLast) {
   EXPECT_EQ(again.waypoint, 0);
 }
 
+TEST(CommandGuidance, APathOfNoPointsHopsInPlace) {
+  CommandGuidance guidance(steering_gains(), kStep);
+  const CommandFrame frame = guidance.update(path({}, 0.5), {1, 2, 0}, 0, 1.2);
+  EXPECT_EQ(frame.velocity, Vec2::Zero());
+  EXPECT_EQ(frame.waypoint, -1);
+}
+
 }  // namespace
 }  // namespace hopsim
