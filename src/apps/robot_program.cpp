@@ -169,7 +169,7 @@ MotionCommand motion_command(const Options& o, const RobotSpec& spec) {
       if (!point) throw InputError("--waypoint " + text + ": expected X,Y in m (two finite numbers)");
       command.waypoints.push_back(*point);
     }
-    command.path_speed = o.speed.value_or(std::min(spec.controller.max_speed, v_max));
+    command.path_speed = o.speed.value_or(spec.controller.default_speed());
     if (!std::isfinite(command.path_speed) || command.path_speed < 0 || command.path_speed > v_max)
       throw InputError("--speed " + show(command.path_speed) + ": a path's speed must be within [0, " + show(v_max) +
                        "] m/s (" + spec.controller.speed_limit_key() + " of " + spec.source + ")");
@@ -192,7 +192,7 @@ MotionCommand motion_command(const Options& o, const RobotSpec& spec) {
     command.velocity = {o.velocity[0], o.velocity[1]};
     return command;
   }
-  double speed = o.speed.value_or(std::min(spec.controller.max_speed, v_max));
+  double speed = o.speed.value_or(spec.controller.default_speed());
   check_speed("--speed", speed);
   command.velocity = {speed, 0};
   return command;

@@ -99,19 +99,20 @@ CommandFrame CommandGuidance::update(const MotionCommand& command, const Vec3& p
   }
   const double speed = std::min(command.path_speed, speed_limit);
   PathVelocity leg;
+  Vec2 segment;  // the one the robot is on
   for (;;) {
     const bool last = next_ + 1 == waypoints_.size();
     const Vec2 from = next_ == 0 ? segment_start_ : waypoints_[next_ - 1];
     const Vec2& to = waypoints_[next_];
+    segment = to - from;
     double exit_speed = 0;
     if (!last) {
-      const Vec2 in = to - from, out = waypoints_[next_ + 1] - to;
-      const double turn = std::atan2(in.x() * out.y() - in.y() * out.x(), in.dot(out));
+      const Vec2 out = waypoints_[next_ + 1] - to;
+      const double turn = std::atan2(segment.x() * out.y() - segment.y() * out.x(), segment.dot(out));
       exit_speed = corner_speed(speed, turn);
     }
     // Along the segment only as far as the frame has turned to it: the bound,
     // running sideways while its body turned through a corner, fell in 2 of 10 squares.
-    const Vec2 segment = to - from;
     const double facing = segment.norm() > 0 ? std::cos(std::atan2(segment.y(), segment.x()) - heading_) : 1.0;
     leg = path_velocity(from, to, here, speed, exit_speed, last, path_gains_, speed * std::max(facing, 0.0));
     // On the last point the robot hops in place: steering on to the exact
@@ -125,8 +126,6 @@ CommandFrame CommandGuidance::update(const MotionCommand& command, const Vec3& p
   }
   // The frame faces along the segment (the last keeps its segment's heading
   // while the robot stops on the point).
-  const Vec2 from = next_ == 0 ? segment_start_ : waypoints_[next_ - 1];
-  const Vec2 segment = waypoints_[next_] - from;
   const double target =
       segment.norm() > 0 ? nearest_equivalent_angle(std::atan2(segment.y(), segment.x()), heading_) : heading_;
   const double before = heading_;

@@ -92,7 +92,7 @@ TimedCommand read_entry(const toml::table& entry, const std::string& where, cons
   const bool tracking = command.track.value_or(spec.controller.track);
   const double limit = spec.controller.speed_limit(tracking);
   const std::string limit_note =
-      std::string(tracking ? "controller.track_max_speed" : "controller.max_speed") + " of " + spec.source;
+      std::string(spec.controller.speed_limit_key(tracking)) + " of " + spec.source;
   const auto check_speed = [&](const KeyRule& rule, double v, double lowest) {
     if (v < lowest || std::abs(v) > limit)
       origin.fail(rule.key, "must be within [" + message_decimal(lowest) + ", " + message_decimal(limit) + "] m/s (" +
@@ -122,7 +122,7 @@ TimedCommand read_entry(const toml::table& entry, const std::string& where, cons
     command.mode = MotionCommand::Mode::Path;
     for (const auto& point : read_vector_list(*waypoints, entry_rule("waypoints", where), origin))
       command.waypoints.emplace_back(point[0], point[1]);
-    command.path_speed = std::min(spec.controller.max_speed, limit);
+    command.path_speed = spec.controller.default_speed(tracking);
     if (speed) {
       const KeyRule rule = entry_rule("speed", where);
       command.path_speed = read_number(*speed, rule, origin);

@@ -19,11 +19,12 @@ double speed_error_along(const Vec2& velocity, const Vec2& velocity_desired, dou
   return (velocity - velocity_desired).dot(along);
 }
 
-CommandStatistics::CommandStatistics(double window_start_s, bool tracking, std::vector<Vec2> waypoints)
+CommandStatistics::CommandStatistics(double window_start_s, double step_s, bool tracking, std::vector<Vec2> waypoints)
     : window_start_(window_start_s),
       tracking_(tracking),
       waypoints_(std::move(waypoints)),
-      closest_(waypoints_.size(), std::numeric_limits<double>::infinity()) {}
+      closest_(waypoints_.size(), std::numeric_limits<double>::infinity()),
+      last_second_(tracking ? static_cast<size_t>(std::lround(kEndWindow / step_s)) + 1 : 0) {}
 
 void CommandStatistics::on_step(const Simulation& sim) {
   const Estimate& e = sim.estimate();
@@ -44,8 +45,8 @@ void CommandStatistics::on_step(const Simulation& sim) {
     error_sum_ += error;
     error_sq_ += error * error;
   }
-  track_.push_back({e.time, position});
-  while (track_.size() > 1 && track_.front().t < e.time - kEndWindow) track_.pop_front();
+  last_second_[static_cast<size_t>(recorded_ % static_cast<long>(last_second_.size()))] = position;
+  ++recorded_;
   last_velocity_desired_ = trace.velocity_desired;
 }
 
@@ -57,8 +58,11 @@ void CommandStatistics::add_to(Summary& summary) const {
     summary.set("speed_error_mean_mps", window_samples_ ? error_sum_ / n : nan);
     summary.set("speed_error_rms_mps", window_samples_ ? std::sqrt(error_sq_ / n) : nan);
     double heading_error = nan;
-    if (track_.size() > 1 && last_velocity_desired_.norm() >= kSlowestHeading) {
-      const Vec2 travel = track_.back().position - track_.front().position;
+    if (recorded_ > 1 && last_velocity_desired_.norm() >= kSlowestHeading) {
+      const long size = static_cast<long>(last_second_.size());
+      const Vec2& newest = last_second_[static_cast<size_t>((recorded_ - 1) % size)];
+      const Vec2& oldest = last_second_[static_cast<size_t>(recorded_ > size ? recorded_ % size : 0)];
+      const Vec2 travel = newest - oldest;
       const double error = std::atan2(travel.y(), travel.x()) -
                            std::atan2(last_velocity_desired_.y(), last_velocity_desired_.x());
       heading_error = std::remainder(error, 2 * std::numbers::pi) * 180 / std::numbers::pi;

@@ -65,7 +65,7 @@ RunOutcome run_simulation(const RobotSpec& spec, const RunRequest& request, Step
   std::vector<Vec2> waypoints = all_waypoints(request);
   std::optional<CommandStatistics> command_statistics;
   if (tracking || !waypoints.empty())
-    command_statistics.emplace(request.duration_s / 2, tracking, std::move(waypoints));
+    command_statistics.emplace(request.duration_s / 2, spec.sim.step, tracking, std::move(waypoints));
   Fanout observers({&statistics, command_statistics ? &*command_statistics : nullptr, extra});
   const long total_steps = std::lround(request.duration_s / spec.sim.step);
   RunOutcome outcome;

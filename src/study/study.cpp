@@ -393,7 +393,7 @@ double command_number(const Override& o, const std::string& where, const ValueOr
 CaseCommand read_command(const std::vector<Override>& overrides, const RobotSpec& spec, const std::string& where,
                          const ValueOrigin& errors) {
   CaseCommand command;
-  command.speed_mps = std::min(spec.controller.max_speed, spec.controller.speed_limit());
+  command.speed_mps = spec.controller.default_speed();
   for (const auto& o : overrides) {
     if (!is_command_key(o.key)) continue;
     const double v = command_number(o, where, errors);

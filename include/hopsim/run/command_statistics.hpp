@@ -4,7 +4,6 @@
 // fields.
 #pragma once
 
-#include <deque>
 #include <vector>
 
 #include "hopsim/run/simulation.hpp"
@@ -24,7 +23,8 @@ class CommandStatistics final : public StepObserver {
  public:
   // Speed figures over [window_start_s, end] when `tracking`; path figures
   // for `waypoints` (every path of the run, in order) when there are any.
-  CommandStatistics(double window_start_s, bool tracking, std::vector<Vec2> waypoints);
+  // step_s: the run's step, which sizes the last second's record.
+  CommandStatistics(double window_start_s, double step_s, bool tracking, std::vector<Vec2> waypoints);
   void on_step(const Simulation& sim) override;
   // speed_command_mps, speed_error_mean_mps, speed_error_rms_mps,
   // heading_error_end_deg (tracking); waypoints_reached,
@@ -40,12 +40,10 @@ class CommandStatistics final : public StepObserver {
   double command_sum_ = 0, error_sum_ = 0, error_sq_ = 0;
   long path_samples_ = 0;
   double cross_sq_ = 0, cross_max_ = 0;
-  // The last second's positions for the direction of travel at the end.
-  struct Sample {
-    double t;
-    Vec2 position;
-  };
-  std::deque<Sample> track_;
+  // The last second's positions, a ring sized once (nothing is allocated
+  // per step), for the direction of travel at the end.
+  std::vector<Vec2> last_second_;
+  long recorded_ = 0;  // positions written into it so far
   Vec2 last_velocity_desired_ = Vec2::Zero();
 };
 

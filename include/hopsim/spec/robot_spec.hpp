@@ -1,6 +1,7 @@
 // Everything a robot file says, validated and constant for a run.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <string>
 #include <utility>
@@ -71,7 +72,14 @@ struct ControllerSpec {
   // and its key, for messages.
   double speed_limit(bool tracking) const { return tracking ? track_max_speed : max_speed; }
   double speed_limit() const { return speed_limit(track); }
-  const char* speed_limit_key() const { return track ? "controller.track_max_speed" : "controller.max_speed"; }
+  const char* speed_limit_key(bool tracking) const {
+    return tracking ? "controller.track_max_speed" : "controller.max_speed";
+  }
+  const char* speed_limit_key() const { return speed_limit_key(track); }
+  // The speed a command runs when it gives none (the thesis's max_speed,
+  // within the limit in force).
+  double default_speed(bool tracking) const { return std::min(max_speed, speed_limit(tracking)); }
+  double default_speed() const { return default_speed(track); }
 };
 
 struct EstimatorSpec {
