@@ -1,7 +1,6 @@
 #include "hopsim/study/study.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -10,6 +9,7 @@
 #include <fstream>
 #include <iterator>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -379,10 +379,9 @@ void expand_grid(const std::vector<Override>& base, const ValueOrigin& errors, S
 double command_number(const Override& o, const std::string& where, const ValueOrigin& errors) {
   const KeyRule* key_rule = command_schema().find(o.key);
   if (!key_rule) errors.fail(where + ": " + o.key, "unknown key (" + command_schema().known_near(o.key) + ")");
-  double v = 0;
-  const auto parsed = std::from_chars(o.value.data(), o.value.data() + o.value.size(), v);
-  if (parsed.ec != std::errc() || parsed.ptr != o.value.data() + o.value.size() || !std::isfinite(v))
-    errors.fail(where + ": " + o.key, "must be a number in " + key_rule->unit + ", got " + o.value);
+  const std::optional<double> parsed = parse_finite_decimal(o.value);
+  if (!parsed) errors.fail(where + ": " + o.key, "must be a number in " + key_rule->unit + ", got " + o.value);
+  const double v = *parsed;
   if (!key_rule->allowed().contains(v))
     errors.fail(where + ": " + o.key, "must be within " + key_rule->allowed().describe() + " " + key_rule->unit +
                                           ", got " + o.value);
