@@ -255,6 +255,7 @@ WindowOptions window_options(const RobotEntry& program, const Options& o, const 
   w.command = command;
   w.command_limits = {spec.controller.max_speed, spec.controller.track_max_speed, spec.controller.track, spec.dim == 3};
   w.robot_mass = spec.total_mass();
+  for (const auto& [gait, unused] : spec.gait_controllers) w.switchable_gaits.push_back(gait);
   w.dim = spec.dim;
   w.title = "HopSim " + program.kind.name + (o.replay_path.empty() ? "" : " (replay of " + o.replay_path + ")");
   w.render.width = frames.width;
@@ -413,7 +414,8 @@ int run(const RobotEntry& program, const Options& o) {
         spec, request, &observers,
         [&] { return stop_signal != 0 || (window_observer && window_observer->stop_requested()); },
         [&] { return window ? window->take_command() : std::nullopt; },
-        [&] { return window ? window->take_push() : std::nullopt; });
+        [&] { return window ? window->take_push() : std::nullopt; },
+        [&] { return window ? window->take_gait() : std::nullopt; });
     verdict = window_observer && !stop_signal ? window_observer->verdict() : WindowVerdict::Continue;
     if (verdict == WindowVerdict::Quit) outcome.interrupted = false;  // the user ended the run: outputs complete
   }

@@ -63,6 +63,11 @@ CommandGuidance::CommandGuidance(const ControllerSpec& gains, double step)
       path_gains_{gains.path_cross_track_gain, gains.path_deceleration},
       step_(step) {}
 
+void CommandGuidance::set_gains(const ControllerSpec& gains) {
+  max_turn_ = gains.turn_rate_limit_deg_s * std::numbers::pi / 180 * step_;
+  path_gains_ = {gains.path_cross_track_gain, gains.path_deceleration};
+}
+
 CommandFrame CommandGuidance::update(const MotionCommand& command, const Vec3& position, double time,
                                      double speed_limit) {
   CommandFrame frame;

@@ -28,15 +28,41 @@ Estimator::Estimator(const RobotSpec& spec, const std::vector<std::vector<int>>&
     });
   }
   estimate_.leg_count = spec.leg_count();
+  leg_count_ = spec.leg_count();
+  initial_ground_time_ = spec.controller.ground_time;
+  set_virtual_legs(virtual_legs, false);
+}
+
+void Estimator::regroup(const std::vector<std::vector<int>>& virtual_legs) { set_virtual_legs(virtual_legs, true); }
+
+void Estimator::set_virtual_legs(const std::vector<std::vector<int>>& virtual_legs, bool from_legs) {
   if (virtual_legs.size() > kMaxLegs)
     throw std::invalid_argument("estimator: " + std::to_string(virtual_legs.size()) + " virtual legs, at most " +
                                 std::to_string(kMaxLegs));
-  for (const std::vector<int>& group : virtual_legs) {
+  for (const std::vector<int>& group : virtual_legs)
     for (int leg : group)
-      if (leg < 0 || leg >= spec.leg_count())
+      if (leg < 0 || leg >= leg_count_)
         throw std::invalid_argument("estimator: virtual leg of leg " + std::to_string(leg) + ", the robot has " +
-                                    std::to_string(spec.leg_count()));
-    virtual_legs_.push_back({group, GroundTimeMeter(spec.controller.ground_time)});
+                                    std::to_string(leg_count_));
+  virtual_legs_.clear();
+  if (from_legs) estimate_.virtual_legs = {};
+  for (size_t g = 0; g < virtual_legs.size(); ++g) {
+    const std::vector<int>& group = virtual_legs[g];
+    double ground_time = initial_ground_time_;
+    VirtualLegEstimate& estimate = estimate_.virtual_legs[g];
+    if (from_legs && !group.empty()) {
+      // A new group has no stance of its own yet: its legs' last ones stand in.
+      ground_time = 0;
+      bool ground = false;
+      for (int leg : group) {
+        ground_time += estimate_.legs[leg].ground_time;
+        ground = ground || estimate_.legs[leg].phase == Phase::Ground;
+      }
+      ground_time /= static_cast<double>(group.size());
+      estimate.phase = ground ? Phase::Ground : Phase::Sky;
+    }
+    if (from_legs) estimate.ground_time = ground_time;
+    virtual_legs_.push_back({group, GroundTimeMeter(ground_time)});
   }
   estimate_.virtual_leg_count = static_cast<int>(virtual_legs.size());
 }

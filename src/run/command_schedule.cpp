@@ -18,7 +18,7 @@ using enum ValueType;
 
 const TomlSchema& file_schema() {
   static const TomlSchema schema(
-      {{"command", Section, "", "[[command]] tables: at_s and what changes (speed, velocity, heading_deg, turn_rate_deg_s, waypoints, track)"}});
+      {{"command", Section, "", "[[command]] tables: at_s and what changes (speed, velocity, heading_deg, turn_rate_deg_s, waypoints, track, push, gait)"}});
   return schema;
 }
 
@@ -34,6 +34,7 @@ const TomlSchema& entry_schema() {
        {}, {}, 2},
       {"track", Boolean, "", "tracking mode on or off from here (default: the robot file's controller.track)"},
       {"push", Section, "", "a push from at_s: { force_n = [fx, fy, fz], duration_s = d }"},
+      {"gait", String, "", "quadruped: the gait to switch to from at_s (at its next liftoff)"},
   });
   return schema;
 }
@@ -78,8 +79,9 @@ KeyRule entry_rule(const std::string& key, const std::string& where) {
   return rule;
 }
 
+// gait: the gait in force before the entry, and after it.
 TimedCommand read_entry(const toml::table& entry, const std::string& where, const RobotSpec& spec,
-                        const ValueOrigin& origin) {
+                        std::string& gait, const ValueOrigin& origin) {
   entry_schema().check_known_keys(entry, origin, " in " + where);
   TimedCommand timed;
   MotionCommand& command = timed.command;
@@ -87,12 +89,26 @@ TimedCommand read_entry(const toml::table& entry, const std::string& where, cons
   const toml::node* at_node = entry.get("at_s");
   if (!at_node) origin.fail(at.key, "missing (expected " + at.describe_allowed() + ")");
   timed.at_s = read_number(*at_node, at, origin);
+  if (const toml::node* gait_node = entry.get("gait")) {
+    const KeyRule rule = entry_rule("gait", where);
+    timed.gait = read_string(*gait_node, rule, origin);
+    std::string switchable;
+    for (const auto& [name, unused] : spec.gait_controllers) switchable += (switchable.empty() ? "" : ", ") + name;
+    if (!spec.controller_for_gait(timed.gait) || !spec.controller_for_gait(spec.gait))
+      origin.fail(rule.key, "\"" + timed.gait + "\" is not a gait " + spec.source + " switches to during a run (" +
+                                (switchable.empty() ? std::string("none: ") + (spec.gait.empty() ? "it has no gaits" : "its gait tables set keys outside [controller]")
+                                                    : "allowed: " + switchable) +
+                                ")");
+    gait = timed.gait;
+  }
+  // The limits of the gait in force (its [gait.<name>.controller] values).
+  const ControllerSpec& controller = spec.controller_for_gait(gait) ? *spec.controller_for_gait(gait) : spec.controller;
 
   if (const toml::node* track = entry.get("track")) command.track = read_boolean(*track, entry_rule("track", where), origin);
-  const bool tracking = command.track.value_or(spec.controller.track);
-  const double limit = spec.controller.speed_limit(tracking);
+  const bool tracking = command.track.value_or(controller.track);
+  const double limit = controller.speed_limit(tracking);
   const std::string limit_note =
-      std::string(spec.controller.speed_limit_key(tracking)) + " of " + spec.source;
+      std::string(controller.speed_limit_key(tracking)) + " of " + spec.source;
   const auto check_speed = [&](const KeyRule& rule, double v, double lowest) {
     if (v < lowest || std::abs(v) > limit)
       origin.fail(rule.key, "must be within [" + message_decimal(lowest) + ", " + message_decimal(limit) + "] m/s (" +
@@ -108,8 +124,8 @@ TimedCommand read_entry(const toml::table& entry, const std::string& where, cons
   const toml::node* turn_rate = entry.get("turn_rate_deg_s");
   if (const toml::node* push = entry.get("push")) timed.push = read_push(*push, timed.at_s, where, spec.dim, origin);
   if (!speed && !velocity && !waypoints) {
-    if (timed.push && !heading && !turn_rate && !entry.get("track")) {
-      timed.sets_command = false;  // a push alone: the command in force goes on
+    if ((timed.push || !timed.gait.empty()) && !heading && !turn_rate && !entry.get("track")) {
+      timed.sets_command = false;  // a push or a gait alone: the command in force goes on
       return timed;
     }
     origin.fail(where, "give speed, velocity or waypoints besides at_s");
@@ -122,7 +138,7 @@ TimedCommand read_entry(const toml::table& entry, const std::string& where, cons
     command.mode = MotionCommand::Mode::Path;
     for (const auto& point : read_vector_list(*waypoints, entry_rule("waypoints", where), origin))
       command.waypoints.emplace_back(point[0], point[1]);
-    command.path_speed = spec.controller.default_speed(tracking);
+    command.path_speed = controller.default_speed(tracking);
     if (speed) {
       const KeyRule rule = entry_rule("speed", where);
       command.path_speed = read_number(*speed, rule, origin);
@@ -151,7 +167,7 @@ TimedCommand read_entry(const toml::table& entry, const std::string& where, cons
     only_3d("turn_rate_deg_s");
     const KeyRule rule = entry_rule("turn_rate_deg_s", where);
     const double rate = read_number(*turn_rate, rule, origin);
-    const double rate_limit = spec.controller.turn_rate_limit_deg_s;
+    const double rate_limit = controller.turn_rate_limit_deg_s;
     if (std::abs(rate) > rate_limit)
       origin.fail(rule.key, "must be within [-" + message_decimal(rate_limit) + ", " + message_decimal(rate_limit) +
                                 "] deg/s (controller.turn_rate_limit_deg_s of " + spec.source + "), got " +
@@ -174,9 +190,10 @@ CommandSchedule parse_command_schedule(const std::string& toml_text, const std::
   if (!list || list->empty() || !list->is_array_of_tables())
     origin.fail("command", "expected [[command]] tables, each with at_s and speed, velocity or waypoints");
   CommandSchedule schedule;
+  std::string gait = spec.gait;
   for (size_t i = 0; i < list->size(); ++i) {
     const std::string where = "command[" + std::to_string(i + 1) + "]";
-    schedule.push_back(read_entry(*list->get(i)->as_table(), where, spec, origin));
+    schedule.push_back(read_entry(*list->get(i)->as_table(), where, spec, gait, origin));
     if (i > 0 && schedule[i].at_s <= schedule[i - 1].at_s)
       origin.fail(where + ".at_s", "must be later than command[" + std::to_string(i) + "].at_s (" +
                                        message_decimal(schedule[i - 1].at_s) + " s), got " +

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "hopsim/run/command_statistics.hpp"
+#include "hopsim/run/gait_statistics.hpp"
 #include "hopsim/run/run_statistics.hpp"
 
 namespace hopsim {
@@ -58,7 +59,8 @@ RunOutcome run_simulation(const RobotSpec& spec, const RunRequest& request, Step
 RunOutcome run_simulation(const RobotSpec& spec, const RunRequest& request, StepObserver* extra,
                           const std::function<bool()>& stop_requested,
                           const std::function<std::optional<MotionCommand>()>& live_command,
-                          const std::function<std::optional<Push>()>& live_push) {
+                          const std::function<std::optional<Push>()>& live_push,
+                          const std::function<std::optional<std::string>()>& live_gait) {
   Simulation sim(spec, request.command, request.initial, request.gait);
   RunStatistics statistics(request.duration_s / 2, spec.leg_count());
   const bool tracking = tracks(spec, request);
@@ -66,7 +68,10 @@ RunOutcome run_simulation(const RobotSpec& spec, const RunRequest& request, Step
   std::optional<CommandStatistics> command_statistics;
   if (tracking || !waypoints.empty())
     command_statistics.emplace(request.duration_s / 2, spec.sim.step, tracking, std::move(waypoints));
-  Fanout observers({&statistics, command_statistics ? &*command_statistics : nullptr, extra});
+  std::optional<GaitStatistics> gait_statistics;
+  if (!spec.gait.empty()) gait_statistics.emplace(spec.sim.step);
+  Fanout observers({&statistics, command_statistics ? &*command_statistics : nullptr,
+                    gait_statistics ? &*gait_statistics : nullptr, extra});
   const long total_steps = std::lround(request.duration_s / spec.sim.step);
   RunOutcome outcome;
   const auto start = std::chrono::steady_clock::now();
@@ -81,8 +86,11 @@ RunOutcome run_simulation(const RobotSpec& spec, const RunRequest& request, Step
     }
     const size_t started = commands_started(request.schedule, sim.steps(), spec.sim.step);
     if (started > commands_applied) {
-      for (size_t i = commands_applied; i < started; ++i)
-        if (request.schedule[i].sets_command) sim.set_command(request.schedule[i].command);
+      for (size_t i = commands_applied; i < started; ++i) {
+        const TimedCommand& timed = request.schedule[i];
+        if (timed.sets_command) sim.set_command(timed.command);
+        if (!timed.gait.empty()) sim.request_gait(timed.gait);
+      }
       commands_applied = started;
     }
     if (live_push)
@@ -93,6 +101,8 @@ RunOutcome run_simulation(const RobotSpec& spec, const RunRequest& request, Step
     if (!pushes.empty()) sim.set_push_force(push_force_at(pushes, sim.steps(), spec.sim.step));
     if (live_command)
       if (const std::optional<MotionCommand> command = live_command()) sim.set_command(*command);
+    if (live_gait)
+      if (const std::optional<std::string> gait = live_gait()) sim.request_gait(*gait);
     if (!sim.step(&observers)) break;
   }
   RunReport report;
@@ -106,6 +116,7 @@ RunOutcome run_simulation(const RobotSpec& spec, const RunRequest& request, Step
   report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   outcome.summary = make_summary(report);
   if (command_statistics) command_statistics->add_to(outcome.summary);
+  if (gait_statistics) gait_statistics->add_to(outcome.summary);
   outcome.simulated_s = sim.time();
   return outcome;
 }

@@ -43,7 +43,13 @@ bool Simulation::advance(StepObserver* observer) {
   sensors_ = model_.read_sensors(t);
   const Estimate& e = estimator_.update(sensors_);
   check_fall(e);
-  output_ = fall_.fell ? ControllerOutput{} : controller_->update(e);
+  if (fall_.fell) {
+    output_ = ControllerOutput{};
+  } else {
+    // A gait switch regroups the virtual legs before this step's control.
+    if (auto groups = controller_->regroup(e)) estimator_.regroup(*groups);
+    output_ = controller_->update(estimator_.estimate());
+  }
   if (observer) observer->on_step(*this);
   if (fall_.fell) return false;  // the model discards the step's contacts itself
   model_.apply(output_.command);

@@ -9,6 +9,7 @@
 #include "hopsim/core/errors.hpp"
 #include "hopsim/io/number_format.hpp"
 #include "hopsim/run/command_statistics.hpp"
+#include "hopsim/spec/gait.hpp"
 
 namespace hopsim {
 
@@ -60,6 +61,11 @@ std::vector<TelemetryColumn> telemetry_columns(int leg_count) {
         [a](const StepView& v) { return v.push_force[a]; });
   add(c, "leg_state", "", "leg-state machine state (1-4; 0 for the monopod)",
       [](const StepView& v) { return static_cast<double>(v.trace.leg_state); });
+  std::string gait_meaning = "the gait in force (";
+  for (size_t g = 0; g < gaits().size(); ++g)
+    gait_meaning += std::to_string(g) + " " + gaits()[g].name + ", ";
+  gait_meaning += "-1 for a robot without gaits)";
+  add(c, "gait", "", gait_meaning, [](const StepView& v) { return static_cast<double>(v.trace.gait); });
   add(c, "heading_des", "rad", "the command's heading (the quadruped's body turns to it)",
       [](const StepView& v) { return v.trace.heading_desired; });
   add(c, "speed_des", "m/s", "desired speed |v_des|", [](const StepView& v) { return v.trace.velocity_desired.norm(); });

@@ -34,6 +34,20 @@ void validate_gait(const Gait& gait, int leg_count) {
     if (!named[g]) throw InputError(where + "stance order does not name group " + std::to_string(g));
 }
 
+void check_gait_dimension(const Gait& gait, int dim) {
+  if (dim == 2 && gait.rocking_axis == Gait::RockingAxis::Roll)
+    throw InputError("gait \"" + gait.name +
+                     "\": in 2D every hip lies on y = 0, so it is the same as --gait trot; use trot");
+}
+
+namespace {
+// A pace rocks side to side (+-13 deg of roll at 95 deg/s): the pairs of a
+// bound, each with a foot on either side, then land one foot at a time. Its
+// switches to the bound pass through this many stances of trot, whose
+// diagonal pairs damp the rocking (within 4 stances).
+constexpr int kPaceLeaveThroughTrot = 12;
+}  // namespace
+
 const std::vector<Gait>& gaits() {
   // Thesis 5.2 pairs, SPEC legs 1..4 at hips (-,-), (+,-), (-,+), (+,+).
   // Bound centres its feet (without, 2D bound falls 6/10 within 9 s, running
@@ -42,7 +56,7 @@ const std::vector<Gait>& gaits() {
   // feed-forward (its pitch swing is the gait).
   static const std::vector<Gait> table = {
       {"trot", {{0, 3}, {1, 2}}, {0, 1}, Gait::RockingAxis::Diagonal, false, false},
-      {"pace", {{0, 1}, {2, 3}}, {0, 1}, Gait::RockingAxis::Roll, true, true},
+      {"pace", {{0, 1}, {2, 3}}, {0, 1}, Gait::RockingAxis::Roll, true, true, "trot", kPaceLeaveThroughTrot},
       {"bound", {{0, 2}, {1, 3}}, {0, 1}, Gait::RockingAxis::Pitch, true, false},
   };
   return table;
@@ -60,6 +74,13 @@ const Gait& gait_named(const std::string& name) {
   std::string known;
   for (const Gait& g : gaits()) known += (known.empty() ? "" : ", ") + g.name;
   throw InputError("gait \"" + name + "\": unknown (known gaits: " + known + ")");
+}
+
+int gait_index(const std::string& name) {
+  const std::vector<Gait>& table = gaits();
+  for (size_t i = 0; i < table.size(); ++i)
+    if (table[i].name == name) return static_cast<int>(i);
+  return -1;
 }
 
 std::string describe_groups(const Gait& gait) {

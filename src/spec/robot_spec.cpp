@@ -1,5 +1,6 @@
 #include "hopsim/spec/robot_spec.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -12,6 +13,7 @@
 
 #include "hopsim/core/errors.hpp"
 #include "hopsim/io/input_file.hpp"
+#include "hopsim/spec/gait.hpp"
 #include "hopsim/io/number_format.hpp"
 #include "hopsim/io/toml_schema.hpp"
 
@@ -296,10 +298,12 @@ void check_relations(const RobotSpec& spec, const RobotKind& kind, const ValueOr
 // <section> that one gait runs with. Every gait's table is checked; the chosen
 // gait's values replace the file's (a --set of the same key still wins). The
 // gait tables then leave the table, so they are not robot keys.
-void apply_gait_section(toml::table& table, const RobotKind& kind, RobotKinds kinds, const std::string& gait,
-                        const ValueOrigin& origin) {
+// Returns the gaits whose tables set keys outside [controller].
+std::vector<std::string> apply_gait_section(toml::table& table, const RobotKind& kind, RobotKinds kinds,
+                                            const std::string& gait, const ValueOrigin& origin) {
+  std::vector<std::string> beyond_controller;
   toml::node* gaits_node = table.get("gait");
-  if (!gaits_node) return;
+  if (!gaits_node) return beyond_controller;
   const toml::table* gaits = gaits_node->as_table();
   if (kind.gaits.empty() || !gaits)
     throw InputError(origin.file() + ": gait: only a " + kinds_with_gaits(kinds) +
@@ -328,34 +332,22 @@ void apply_gait_section(toml::table& table, const RobotKind& kind, RobotKinds ki
       RobotSpec scratch;
       assign(scratch, *row, *value, gait_origin);  // its range, with the gait named
       if (name == gait && !origin.set_by_option(key)) chosen.emplace_back(key, value);
+      if (key.rfind("controller.", 0) != 0 &&
+          std::find(beyond_controller.begin(), beyond_controller.end(), name) == beyond_controller.end())
+        beyond_controller.push_back(name);
     }
   }
   // Copies, made before the gait tables (which hold the originals) go.
   for (const auto& [key, value] : chosen) insert_at_path(table, key, *value, "gait." + gait, origin.file());
   table.erase("gait");
+  return beyond_controller;
 }
 
-}  // namespace
-
-std::vector<KeyRule> robot_key_rules(const RobotKind& kind, RobotKinds kinds) {
-  return schema_for(kind.key_groups, kinds).rules();
-}
-
-std::vector<std::string> robot_keys(const RobotKind& kind) {
-  std::vector<std::string> keys;
-  for (const auto& rule : robot_key_rules(kind, {})) keys.push_back(rule.key);
-  return keys;
-}
-
-Override parse_override(const std::string& key_equals_value) {
-  size_t eq = key_equals_value.find('=');
-  if (eq == std::string::npos || eq == 0 || eq + 1 == key_equals_value.size())
-    throw InputError("--set " + key_equals_value + ": expected KEY=VALUE, e.g. controller.ks=2600");
-  return {key_equals_value.substr(0, eq), key_equals_value.substr(eq + 1)};
-}
-
-RobotSpec parse_robot_spec(const std::string& toml_text, const std::string& source_name, RobotKinds kinds,
-                           const std::vector<Override>& overrides, const std::string& gait) {
+// One gait's spec (the gait's values applied), and in beyond_controller the
+// gaits whose tables set keys outside [controller].
+RobotSpec parse_for_gait(const std::string& toml_text, const std::string& source_name, RobotKinds kinds,
+                         const std::vector<Override>& overrides, const std::string& gait,
+                         std::vector<std::string>& beyond_controller) {
   ValueOrigin origin(source_name);
   toml::table table = parse_toml(toml_text, source_name);
 
@@ -387,12 +379,64 @@ RobotSpec parse_robot_spec(const std::string& toml_text, const std::string& sour
   } else if (!gait.empty()) {
     throw InputError(source_name + ": gait \"" + gait + "\": only a " + kinds_with_gaits(kinds) + " has gaits");
   }
-  apply_gait_section(table, kind, kinds, spec.gait, origin);
+  beyond_controller = apply_gait_section(table, kind, kinds, spec.gait, origin);
 
   schema_for(kind.key_groups, kinds).check_known_keys(table, origin, " for a " + kind.name);
   for (const auto& row : robot_schema())
     if (row.group & kind.key_groups) assign(spec, row, required(table, row.rule, origin), origin);
   check_relations(spec, kind, origin);
+  return spec;
+}
+
+}  // namespace
+
+std::vector<KeyRule> robot_key_rules(const RobotKind& kind, RobotKinds kinds) {
+  return schema_for(kind.key_groups, kinds).rules();
+}
+
+std::vector<std::string> robot_keys(const RobotKind& kind) {
+  std::vector<std::string> keys;
+  for (const auto& rule : robot_key_rules(kind, {})) keys.push_back(rule.key);
+  return keys;
+}
+
+Override parse_override(const std::string& key_equals_value) {
+  size_t eq = key_equals_value.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == key_equals_value.size())
+    throw InputError("--set " + key_equals_value + ": expected KEY=VALUE, e.g. controller.ks=2600");
+  return {key_equals_value.substr(0, eq), key_equals_value.substr(eq + 1)};
+}
+
+const ControllerSpec* RobotSpec::controller_for_gait(const std::string& name) const {
+  for (const auto& [gait_name, controller] : gait_controllers)
+    if (gait_name == name) return &controller;
+  return nullptr;
+}
+
+RobotSpec parse_robot_spec(const std::string& toml_text, const std::string& source_name, RobotKinds kinds,
+                           const std::vector<Override>& overrides, const std::string& gait) {
+  std::vector<std::string> beyond_controller;
+  RobotSpec spec = parse_for_gait(toml_text, source_name, kinds, overrides, gait, beyond_controller);
+  const RobotKind* kind = find_kind(kinds, spec.kind);
+  if (!kind || kind->gaits.empty()) return spec;
+  const auto switchable = [&](const std::string& name) {
+    if (std::find(beyond_controller.begin(), beyond_controller.end(), name) != beyond_controller.end()) return false;
+    try {
+      check_gait_dimension(gait_named(name), spec.dim);
+    } catch (const InputError&) {
+      return false;
+    }
+    return true;
+  };
+  // A run switches only among gaits that differ in controller values alone.
+  if (!switchable(spec.gait)) return spec;
+  for (const std::string& name : kind->gaits) {
+    if (!switchable(name)) continue;
+    std::vector<std::string> unused;
+    spec.gait_controllers.emplace_back(
+        name, name == spec.gait ? spec.controller
+                                : parse_for_gait(toml_text, source_name, kinds, overrides, name, unused).controller);
+  }
   return spec;
 }
 

@@ -28,7 +28,19 @@ WindowAction action_for_key(char key, bool ctrl) {
     case '-': return WindowAction::Slower;
     case 't': return WindowAction::ToggleTracking;
     case 'p': return WindowAction::Push;
+    case '1': return WindowAction::ChooseGait1;
+    case '2': return WindowAction::ChooseGait2;
+    case '3': return WindowAction::ChooseGait3;
     default: return WindowAction::None;
+  }
+}
+
+int gait_key_index(WindowAction action) {
+  switch (action) {
+    case WindowAction::ChooseGait1: return 0;
+    case WindowAction::ChooseGait2: return 1;
+    case WindowAction::ChooseGait3: return 2;
+    default: return -1;
   }
 }
 
@@ -59,6 +71,7 @@ std::vector<std::string> window_help_lines() {
       "left / right   heading +-15 deg (3D)",
       "t              tracking mode on / off",
       "p              push the body to its left (2D: forward)",
+      "1 / 2 / 3      quadruped: trot / pace / bound (at the next liftoff)",
       "i              status lines;  h  this help",
   };
 }

@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "hopsim/run/robot_registry.hpp"
+#include "hopsim/spec/gait.hpp"
 
 namespace hopsim {
 
@@ -16,7 +17,8 @@ RunStatus run_status(const Simulation& sim) {
   const Vec2& command = sim.trace().velocity_desired;
   status.speed_command = std::hypot(command[0], command[1]);
   status.heading = estimate.angles.yaw * 180 / std::numbers::pi;
-  status.gait = sim.spec().gait;
+  // The gait in force (a switch changes it), else the robot's own.
+  status.gait = sim.trace().gait >= 0 ? gaits().at(static_cast<size_t>(sim.trace().gait)).name : sim.spec().gait;
   status.tracking = sim.trace().tracking;
   status.fell = sim.fall().fell;
   status.fall_reason = sim.fall().reason;

@@ -7,6 +7,7 @@
 
 #include "hopsim/core/errors.hpp"
 #include "hopsim/io/number_format.hpp"
+#include "hopsim/spec/gait.hpp"
 #include "hopsim/window/window_keys.hpp"
 
 namespace hopsim {
@@ -53,6 +54,12 @@ std::optional<MotionCommand> WindowSession::take_command() {
 std::optional<Push> WindowSession::take_push() {
   std::optional<Push> taken;
   taken.swap(pending_push_);
+  return taken;
+}
+
+std::optional<std::string> WindowSession::take_gait() {
+  std::optional<std::string> taken;
+  taken.swap(pending_gait_);
   return taken;
 }
 
@@ -123,6 +130,7 @@ void WindowSession::act(WindowAction action, const Scene& scene) {
       live_command_ = options_.command;  // the run starts again with its own command
       pending_command_.reset();
       pending_push_.reset();
+      pending_gait_.reset();
       break;
     case WindowAction::ToggleFollow: {
       // The view stays where it is; only what it is relative to changes.
@@ -147,6 +155,24 @@ void WindowSession::act(WindowAction action, const Scene& scene) {
       const double impulse = pending_push_->force.norm() * pending_push_->duration_s;
       std::fprintf(options_.messages, "push %s N s %s\n", shortest_decimal(impulse).c_str(),
                    options_.dim == 3 ? "to the left" : "forward");
+      std::fflush(options_.messages);
+      break;
+    }
+    case WindowAction::ChooseGait1:
+    case WindowAction::ChooseGait2:
+    case WindowAction::ChooseGait3: {
+      view_changed_ = false;
+      const std::string& gait = gaits().at(static_cast<size_t>(gait_key_index(action))).name;
+      const auto& allowed = options_.switchable_gaits;
+      if (std::find(allowed.begin(), allowed.end(), gait) != allowed.end()) {
+        pending_gait_ = gait;
+        std::fprintf(options_.messages, "gait %s at the next liftoff\n", gait.c_str());
+      } else {
+        std::string list;
+        for (const std::string& name : allowed) list += (list.empty() ? "" : ", ") + name;
+        std::fprintf(options_.messages, "gait %s: this robot does not switch to it (%s)\n", gait.c_str(),
+                     list.empty() ? "it has no gaits" : ("it switches to " + list).c_str());
+      }
       std::fflush(options_.messages);
       break;
     }

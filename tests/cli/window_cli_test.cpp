@@ -499,6 +499,34 @@ TEST_F(WindowCli, PPushesTheRobotAndTheLogShowsTheForce) {
   EXPECT_EQ(std::count(force.begin(), force.end(), 0.0) + pushed_steps, static_cast<long>(force.size()));
 }
 
+TEST_F(WindowCli, GaitKeysSwitchTheQuadrupedsGaitAndTheLogShowsIt) {
+  start_xvfb(320, 240);
+  start_program({"--window", "--size", "320x240", "--duration", "600", "--csv", "window.csv"}, "quadruped");
+  std::this_thread::sleep_for(500ms);  // a few hops of trot first
+  key("3");
+  EXPECT_EQ(wait_for_line("gait ", " at the next liftoff"), "bound");
+  std::this_thread::sleep_for(1500ms);
+  key("ctrl+x");
+  ASSERT_EQ(wait_exit(), 0) << slurp(dir_ / "err.txt");
+  const std::vector<double> gait = column_of(slurp(dir_ / "window.csv"), "gait");
+  ASSERT_FALSE(gait.empty());
+  EXPECT_EQ(gait.front(), 0) << "trot";
+  EXPECT_EQ(gait.back(), 2) << "bound";
+  // One switch: trot until some step, bound from then on.
+  const auto first_bound = std::find(gait.begin(), gait.end(), 2.0);
+  EXPECT_TRUE(std::all_of(gait.begin(), first_bound, [](double g) { return g == 0; }));
+  EXPECT_TRUE(std::all_of(first_bound, gait.end(), [](double g) { return g == 2; }));
+}
+
+TEST_F(WindowCli, AGaitKeySaysWhatTheRobotCannotSwitchTo) {
+  start_xvfb(320, 240);
+  start_program({"--window", "--size", "320x240", "--duration", "600", "--dim", "2"}, "quadruped");
+  key("2");
+  EXPECT_EQ(wait_for_line("gait pace: this robot does not switch to it (", ")"), "it switches to trot, bound");
+  key("ctrl+x");
+  EXPECT_EQ(wait_exit(), 0) << slurp(dir_ / "err.txt");
+}
+
 TEST_F(WindowCli, LeftAndRightTurnA3DRobotsHeading) {
   start_xvfb(320, 240);
   start_program({"--window", "--size", "320x240", "--duration", "600"}, "quadruped");

@@ -57,6 +57,8 @@ struct CommandFrame {
 class CommandGuidance {
  public:
   CommandGuidance(const ControllerSpec& gains, double step);
+  // New turning and path gains (a gait switch), keeping the heading and path progress.
+  void set_gains(const ControllerSpec& gains);
   CommandFrame update(const MotionCommand& command, const Vec3& position, double time, double speed_limit);
 
  private:

@@ -61,6 +61,15 @@ class Controller {
   // A new command from the next update on (a command schedule's entry).
   virtual void set_command(const MotionCommand& command) = 0;
   virtual SummaryCounts summary_counts() const { return {}; }
+
+  // Gaits (the quadruped): a switch to the named gait, made when the gait in
+  // force next allows it (regroup). Throws InputError naming the gait when
+  // this robot cannot switch to it during a run; the default has no gaits.
+  virtual void request_gait(const std::string& gait);
+  // Called before each update: the groups of legs the estimator must track
+  // as virtual legs from this step on, when the controller regroups them now
+  // (a gait switch); nothing otherwise.
+  virtual std::optional<std::vector<std::vector<int>>> regroup(const Estimate&) { return std::nullopt; }
 };
 
 // Each kind's controller comes from its robot registry row (run/robot_registry.hpp: make_controller).

@@ -28,6 +28,10 @@ class LegStateMachine {
   // Returns true when the state changed.
   bool update(Phase first, Phase second);
 
+  // Both legs in the air, `active` (0 or 1) preparing to land: where a
+  // regrouping of the legs (a gait switch) starts the machine again. Keeps the stance counts.
+  void restart_in_flight(int active) { state_ = active == 0 ? State::FirstPreparing : State::SecondPreparing; }
+
   State state() const { return state_; }
   int state_number() const { return static_cast<int>(state_); }  // 1..4, as in the thesis
   int active_leg() const;   // 0 or 1: the leg the hopping laws drive

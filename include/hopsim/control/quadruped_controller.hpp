@@ -31,6 +31,14 @@ class QuadrupedController final : public Controller {
   // (virtual_leg_groups); throws std::invalid_argument when it does not.
   ControllerOutput update(const Estimate& estimate) override;
   void set_command(const MotionCommand& command) override { command_ = command; }
+  // Gait switches (issue 13): the new grouping takes over at the next
+  // liftoff of a group, when every foot is in the air; the new group whose
+  // hips the body's rotation lifts fastest lands first, and the new
+  // gait's controller values apply from then on. Throws InputError for a
+  // gait the spec lists no controller values for (gait_controllers) or the
+  // controller cannot run.
+  void request_gait(const std::string& gait) override;
+  std::optional<std::vector<std::vector<int>>> regroup(const Estimate& estimate) override;
   // stance_count_pair1, stance_count_pair2: stances of each virtual leg (of
   // the gait's groups 0 and 1; named for the pairs of the thesis's gaits).
   SummaryCounts summary_counts() const override;
@@ -51,6 +59,9 @@ class QuadrupedController final : public Controller {
     double max_angle = 0;                 // rad, hip stops
     double heading_desired = 0, turn_rate_desired = 0;  // rad, rad/s: the command's frame, which the body turns to
   };
+  // The gait's checks (as the constructor's) and its virtual legs, `first` standing first.
+  void check_gait(const Gait& gait) const;
+  void set_virtual_legs(int first);
   void fly(const Estimate& e, const Frame& f, const VirtualLeg& group, ControllerOutput& out) const;
   void stand(const Estimate& e, const Frame& f, const VirtualLeg& group, ControllerOutput& out) const;
   void rest(const Estimate& e, const VirtualLeg& active, const VirtualLeg& resting, ControllerOutput& out) const;
@@ -60,12 +71,17 @@ class QuadrupedController final : public Controller {
   AxisPair mean_hip_angle(const Estimate& e, std::span<const int> legs) const;
 
   const RobotSpec& spec_;
+  ControllerSpec gains_;  // the gait in force's controller values
   MotionCommand command_;
   SpeedLoop speed_loop_;
   Gait gait_;
+  std::string requested_gait_;  // a switch waiting for the next liftoff; empty: none
+  std::string then_gait_;       // passing through a gait (Gait::leave_through): the gait to go on to
+  int then_after_stances_ = 0;  // stances of it before then
   int axis_count_;  // 1 in 2D (about y only), 2 in 3D
   LegStateMachine machine_;
-  // The state machine's legs 0 and 1: the gait's groups in stance order.
+  // The state machine's legs 0 and 1: the gait's groups in stance order
+  // (after a switch: the group landing first, then the other).
   std::array<VirtualLeg, 2> virtual_legs_;
 };
 

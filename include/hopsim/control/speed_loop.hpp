@@ -39,6 +39,12 @@ class SpeedLoop {
   SpeedLoop(const ControllerSpec& gains, double step)
       : gains_(gains), step_(step), guidance_(gains, step), was_tracking_(gains.track) {}
   VelocityTargets update(const MotionCommand& command, const Estimate& estimate);
+  // Another gait's gains (a gait switch): the integral, the ramp and the
+  // heading carry on, within the new limits.
+  void set_gains(const ControllerSpec& gains) {
+    gains_ = gains;
+    guidance_.set_gains(gains);
+  }
   // The targets' frame and path progress written into a controller's trace.
   static void trace(const VelocityTargets& targets, ControllerTrace& trace);
   const Vec2& integral() const { return integral_; }

@@ -94,6 +94,7 @@ struct ControllerTrace {
   bool tracking = false;                 // tracking mode's speed loop in force
   Vec2 foot_placement = Vec2::Zero();    // m, desired contact position p_des (x, y)
   int leg_state = 0;                     // biped/quadruped state 1..4; 0 for the monopod
+  int gait = -1;                         // the gait in force, its index in gaits(); -1 for a robot without gaits
 };
 
 }  // namespace hopsim

@@ -18,6 +18,11 @@ class Estimator {
   // has not.
   Estimator(const RobotSpec& spec, const std::vector<std::vector<int>>& virtual_legs);
   const Estimate& update(const Sensors& sensors);
+  // Tracks these groups as the virtual legs from now on (a gait switch), in
+  // the current estimate too: each group's phase from its feet's, no edge,
+  // and its ground time the mean of its legs' last stance times until it
+  // has stood once itself. Throws std::invalid_argument as the constructor.
+  void regroup(const std::vector<std::vector<int>>& virtual_legs);
   const Estimate& estimate() const { return estimate_; }
 
  private:
@@ -31,12 +36,16 @@ class Estimator {
     std::vector<int> legs;
     GroundTimeMeter ground_time;
   };
+  void set_virtual_legs(const std::vector<std::vector<int>>& virtual_legs, bool from_legs);
+
   std::array<DifferentiatingFilter, 3> velocity_;
   std::array<DifferentiatingFilter, 3> acceleration_;
   std::array<DifferentiatingFilter, 3> angle_rate_;
   AngleUnwrapper yaw_;
   std::vector<LegFilters> legs_;
   std::vector<VirtualLegMeters> virtual_legs_;
+  int leg_count_;
+  double initial_ground_time_;
   Estimate estimate_;
 };
 

@@ -7,13 +7,17 @@
 // and, besides, 3D: heading_deg (the direction of travel from +x) and
 // turn_rate_deg_s (from at_s on), not with waypoints; any robot: track
 // (tracking mode on or off); and push = { force_n = [FX, FY, FZ],
-// duration_s = D } (run/push.hpp), alone or with a command. Each entry that
+// duration_s = D } (run/push.hpp), alone or with a command; the quadruped:
+// gait = "pace" (a switch at the next liftoff; QuadrupedController), alone or
+// with a command, among the gaits the robot file lets a run switch to
+// (RobotSpec::gait_controllers). Each entry that
 // gives a speed, velocity or waypoints is a whole command: what it leaves
 // out takes its default (heading 0, no turn, the robot file's
 // controller.track). An entry holds from its at_s until the next one's;
 // before the first, the program's own command runs. Times rise strictly;
 // speeds lie within the robot's limit in force for the entry
-// (controller.max_speed, or track_max_speed in tracking mode) and turn rates
+// (controller.max_speed, or track_max_speed in tracking mode, of the gait in
+// force) and turn rates
 // within controller.turn_rate_limit_deg_s.
 #pragma once
 
@@ -31,6 +35,7 @@ struct TimedCommand {
   MotionCommand command;
   bool sets_command = true;  // false: an entry that only pushes leaves the command in force
   std::optional<Push> push;  // starts at at_s
+  std::string gait;          // quadruped: switch to this gait from at_s (Simulation::request_gait); empty: keep
 };
 
 using CommandSchedule = std::vector<TimedCommand>;

@@ -38,11 +38,13 @@ RunOutcome run_simulation(const RobotSpec& spec, const RunRequest& request, Step
 // or an interactive window's quit or restart).
 // live_command, asked before each step (after the schedule), may hand the
 // run a new command (the window's command keys).
-// live_push, asked likewise, may start a push now (the window's p).
+// live_push, asked likewise, may start a push now (the window's p);
+// live_gait may ask for a gait switch (the window's 1-3; Simulation::request_gait).
 RunOutcome run_simulation(const RobotSpec& spec, const RunRequest& request, StepObserver* extra,
                           const std::function<bool()>& stop_requested,
                           const std::function<std::optional<MotionCommand>()>& live_command = {},
-                          const std::function<std::optional<Push>()>& live_push = {});
+                          const std::function<std::optional<Push>()>& live_push = {},
+                          const std::function<std::optional<std::string>()>& live_gait = {});
 
 // Small seeded random spin of the resting start: uniform in +-amplitude
 // (rad/s) about y only for planar robots, about all three axes in 3D.

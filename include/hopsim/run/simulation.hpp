@@ -40,6 +40,9 @@ class Simulation {
   bool step(StepObserver* observer = nullptr);
   // The controller follows this command from the next step on.
   void set_command(const MotionCommand& command) { controller_->set_command(command); }
+  // The quadruped switches to this gait when its gait in force next allows
+  // (Controller::request_gait; throws InputError for a gait it cannot switch to).
+  void request_gait(const std::string& gait) { controller_->request_gait(gait); }
   // An outside force on the body's centre (N, world frame) from the next step
   // on, until changed (a push; zero: none).
   void set_push_force(const Vec3& force) { push_force_ = force; }

@@ -28,6 +28,10 @@ struct Gait {
   // Thrust-moment feed-forward: a standing leg of an off-centre group adds
   // the hip torque that points its push through the centre of mass.
   bool cancel_thrust_moment = false;
+  // A switch from this gait to another passes through this gait first, for
+  // so many of its stances (empty: switches go straight to the new gait).
+  std::string leave_through = {};
+  int leave_through_stances = 0;
 };
 
 // Throws InputError (naming the gait) unless the gait groups exactly the legs
@@ -35,11 +39,18 @@ struct Gait {
 // the stance order naming each group exactly once.
 void validate_gait(const Gait& gait, int leg_count);
 
+// Throws InputError (naming the gait) when a robot of this dim cannot run
+// it: in 2D every hip lies on y = 0, so a gait rocking about x (the pace)
+// groups a front and a rear leg on one line, as the trot does.
+void check_gait_dimension(const Gait& gait, int dim);
+
 // The quadruped's gaits, default (trot) first.
 const std::vector<Gait>& gaits();
 std::vector<std::string> gait_names();
 // Throws InputError naming the known gaits when there is no such gait.
 const Gait& gait_named(const std::string& name);
+// The gait's index in gaits() (telemetry's gait column), -1 for none of them.
+int gait_index(const std::string& name);
 
 // The groups in SPEC's leg numbers (from 1), as help text shows them: "1+4 / 2+3".
 std::string describe_groups(const Gait& gait);

@@ -117,6 +117,11 @@ struct RobotSpec {
   std::string kind;    // robot.kind: the name of one of the loader's RobotKinds (a registry row)
   int dim = 2;                   // 2: hinge hips about y; 3: universal hips
   std::string gait;              // quadruped: the gait whose [gait.<name>.*] values apply; else empty
+  // Quadruped: each gait a run may switch to, with its controller values
+  // (the file's [controller] with its [gait.<name>.controller], --set
+  // winning). Only controller values change during a run, so a gait whose
+  // table sets other sections is not listed.
+  std::vector<std::pair<std::string, ControllerSpec>> gait_controllers;
   std::vector<Vec2> hips;        // m, (x, y) of each hip relative to the body centre
   BodySpec body;
   LegSpec leg;
@@ -129,6 +134,8 @@ struct RobotSpec {
   RenderSpec render;
 
   int leg_count() const { return static_cast<int>(hips.size()); }
+  // gait_controllers' entry for the gait, or nullptr when a run cannot switch to it.
+  const ControllerSpec* controller_for_gait(const std::string& name) const;
   // kg, body, legs and sliders together.
   double total_mass() const { return body.mass + leg_count() * (leg.mass + slider.mass); }
   // r of eq. 2.2: leg length plus the slider's maximum position.

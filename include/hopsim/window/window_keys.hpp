@@ -1,5 +1,5 @@
 // What each key does in the window: drawstuff's Ctrl keys, then the thesis
-// programs' own keys (r, s) and HopSim's (f, h, i, +, -, t, the arrows). Pure: no X.
+// programs' own keys (r, s) and HopSim's (f, h, i, +, -, t, p, 1-3, the arrows). Pure: no X.
 #pragma once
 
 #include <string>
@@ -28,7 +28,13 @@ enum class WindowAction {
   TurnRight,           // arrow right
   ToggleTracking,      // t: tracking mode on and off
   Push,                // p: a push on the body (command_keys: push_for_key)
+  ChooseGait1,         // 1, 2, 3: the quadruped's gaits in gaits() order (trot, pace, bound)
+  ChooseGait2,
+  ChooseGait3,
 };
+
+// The index in gaits() a gait key chooses; -1 for other actions.
+int gait_key_index(WindowAction action);
 
 enum class ArrowKey { Up, Down, Left, Right };
 WindowAction action_for_arrow(ArrowKey arrow);

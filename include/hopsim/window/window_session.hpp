@@ -40,6 +40,7 @@ struct WindowOptions {
   CommandLimits command_limits;
   double robot_mass = 0;          // kg, the whole robot's: p's push is in proportion to it
   int dim = 3;                    // the robot's: p pushes sideways in 3D, forward in 2D
+  std::vector<std::string> switchable_gaits;  // the gaits 1-3 may switch to (RobotSpec::gait_controllers)
 };
 
 enum class WindowVerdict { Continue, Restart, Quit };
@@ -71,6 +72,8 @@ class WindowSession {
   std::optional<MotionCommand> take_command();
   // The push p asked for since the last call, if any (its at_s is 0: the run starts it now).
   std::optional<Push> take_push();
+  // The gait a gait key asked for since the last call, if any.
+  std::optional<std::string> take_gait();
 
   // Writes the frames Ctrl-W queued; rethrows the writer's error.
   WindowStats finish();
@@ -116,6 +119,7 @@ class WindowSession {
   MotionCommand live_command_;                    // the command as the keys left it
   std::optional<MotionCommand> pending_command_;  // set by a key, not yet taken by the run
   std::optional<Push> pending_push_;              // set by p, not yet taken by the run
+  std::optional<std::string> pending_gait_;       // set by 1-3, not yet taken by the run
   double last_yaw_ = 0;                           // rad, the body's in the last state offered
 };
 

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -206,6 +207,122 @@ TEST(QuadrupedController, AGroupOfThreeStandsOnAPureYawCouple) {
   // The lone leg rests, retracted.
   EXPECT_EQ(c.legs[2].slider_force, spec.controller.retraction_force);
   EXPECT_EQ(c.legs[2].slider_lower_stop, spec.slider.lower_stop);
+}
+
+// Gait switches (issue 13): asked for at any time, made at the next liftoff.
+struct Switching {
+  RobotSpec spec = test::shipped_robot("quadruped3d.toml");
+  QuadrupedController controller{spec, MotionCommand{}, gait_named("trot")};
+  Estimate e = airborne(spec, gait_named("trot"));
+};
+
+TEST(GaitSwitch, WaitsForTheStandingGroupToLiftOff) {
+  Switching s;
+  EXPECT_FALSE(s.controller.regroup(s.e));  // nothing asked
+  EXPECT_EQ(s.controller.update(s.e).trace.gait, gait_index("trot"));
+  s.controller.request_gait("bound");
+  EXPECT_FALSE(s.controller.regroup(s.e));  // in the air before any stance: not a liftoff
+  land(s.e, gait_named("trot"), 0);
+  EXPECT_FALSE(s.controller.regroup(s.e));
+  ASSERT_EQ(s.controller.update(s.e).trace.leg_state, 2);
+  EXPECT_FALSE(s.controller.regroup(s.e));  // still standing
+  s.e = airborne(s.spec, gait_named("trot"));  // lifted off
+  const auto groups = s.controller.regroup(s.e);
+  ASSERT_TRUE(groups);
+  EXPECT_EQ(*groups, gait_named("bound").groups);
+  const ControllerOutput out = s.controller.update(s.e);
+  EXPECT_EQ(out.trace.gait, gait_index("bound"));
+  EXPECT_EQ(out.trace.leg_state, 1);  // both groups in the air, the first to land preparing
+  EXPECT_FALSE(s.controller.regroup(s.e));  // done once
+}
+
+TEST(GaitSwitch, TheGroupTheBodysRotationLiftsLandsFirst) {
+  // Nose pitching up (negative pitch rate): the front hips rise, so the
+  // bound's front pair (group 1, legs 2 and 4) prepares to land first.
+  for (const double pitch_rate : {-0.5, 0.5}) {
+    Switching s;
+    s.controller.request_gait("bound");
+    land(s.e, gait_named("trot"), 0);
+    s.controller.update(s.e);
+    s.e = airborne(s.spec, gait_named("trot"));
+    s.e.angle_rates.y() = pitch_rate;
+    s.e.velocity.z() = -1;  // falling: the active group reaches for the ground
+    ASSERT_TRUE(s.controller.regroup(s.e));
+    const ControllerOutput out = s.controller.update(s.e);
+    const int first = pitch_rate < 0 ? 1 : 0;
+    for (int leg : gait_named("bound").groups[first])
+      EXPECT_GT(out.command.legs[leg].slider_force, 0) << pitch_rate;
+    for (int leg : gait_named("bound").groups[1 - first])
+      EXPECT_EQ(out.command.legs[leg].slider_force, s.spec.controller.retraction_force) << pitch_rate;
+  }
+}
+
+// The controller's step as the simulation makes it: regroup, then update.
+std::optional<std::vector<std::vector<int>>> step(Controller& controller, const Estimate& e) {
+  auto groups = controller.regroup(e);
+  controller.update(e);
+  return groups;
+}
+
+TEST(GaitSwitch, TheNewGaitsControllerValuesTakeOver) {
+  // The pace's own [gait.pace.controller] extension force drives its stance.
+  Switching s;
+  const ControllerSpec& pace = *s.spec.controller_for_gait("pace");
+  ASSERT_NE(pace.extension_force, s.spec.controller.extension_force);
+  s.controller.request_gait("pace");
+  Estimate standing = s.e;
+  land(standing, gait_named("trot"), 0);
+  step(s.controller, standing);
+  ASSERT_TRUE(step(s.controller, s.e));
+  // No rotation: the first group (legs 1 and 2) lands first.
+  land(s.e, gait_named("pace"), 0);
+  for (auto& leg : s.e.legs) leg.slider_velocity = 0.1;  // extending
+  const ControllerOutput out = s.controller.update(s.e);
+  ASSERT_EQ(out.trace.leg_state, 2);
+  EXPECT_DOUBLE_EQ(out.command.legs[0].slider_force,
+                   active_stance_slider_force(s.spec.slider.upper_stop, 0.1, pace.ks, s.spec.slider.upper_stop,
+                                              pace.extension_force));
+}
+
+TEST(GaitSwitch, ThePaceLeavesForTheBoundThroughATrot) {
+  // Gait::leave_through: the pace's rocking would land a bound pair one foot at a time.
+  const RobotSpec spec = test::shipped_robot("quadruped3d.toml", {}, "pace");
+  QuadrupedController controller(spec, MotionCommand{}, gait_named("pace"));
+  const Gait &pace = gait_named("pace"), &trot = gait_named("trot");
+  ASSERT_EQ(pace.leave_through, "trot");
+  ASSERT_GT(pace.leave_through_stances, 0);
+  controller.request_gait("bound");
+  Estimate standing = airborne(spec, pace);
+  land(standing, pace, 0);
+  step(controller, standing);
+  ASSERT_EQ(step(controller, airborne(spec, pace)), trot.groups);
+  // Its stances of trot, then the bound at the next liftoff.
+  for (int k = 0; k < pace.leave_through_stances; ++k) {
+    Estimate trot_standing = airborne(spec, trot);
+    land(trot_standing, trot, k % 2);
+    EXPECT_FALSE(step(controller, trot_standing)) << k;
+    const auto regrouped = step(controller, airborne(spec, trot));
+    if (k + 1 < pace.leave_through_stances) {
+      EXPECT_FALSE(regrouped) << k;
+    } else {
+      ASSERT_TRUE(regrouped);
+      EXPECT_EQ(*regrouped, gait_named("bound").groups);
+    }
+  }
+}
+
+TEST(GaitSwitch, RefusesAGaitTheRobotCannotSwitchTo) {
+  Switching s;
+  EXPECT_THROW(s.controller.request_gait("gallop"), InputError);
+  const RobotSpec planar = test::shipped_robot("quadruped2d.toml");
+  QuadrupedController controller(planar, MotionCommand{}, gait_named("trot"));
+  try {
+    controller.request_gait("pace");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("gait \"pace\""), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(controller.request_gait("bound"));
 }
 
 }  // namespace

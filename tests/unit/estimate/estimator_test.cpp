@@ -135,6 +135,37 @@ TEST(Estimator, AVirtualLegStandsFromItsFirstFootDownToItsLastFootUp) {
   EXPECT_EQ(t.steps.back().virtual_legs[1].ground_time, spec.controller.ground_time);
 }
 
+TEST(Estimator, ARegroupingTakesItsPhasesAndGroundTimesFromTheFeet) {
+  // A gait switch from trot to bound: legs 0 and 3 stood 25 steps (a trot
+  // pair), legs 1 and 2 15 steps; now leg 1 is down. The bound's groups
+  // {0, 2} and {1, 3} start from their legs' mean stance and phases.
+  const RobotSpec spec = test::shipped_robot("quadruped3d.toml");
+  Estimator estimator(spec, gait_named("trot").groups);
+  const auto down = [](int leg, int n) {
+    return ((leg == 0 || leg == 3) && within(n, 5, 30)) || ((leg == 1 || leg == 2) && within(n, 40, 55)) ||
+           (leg == 1 && n >= 70);
+  };
+  int n = 0;
+  for (; n < 80; ++n) {
+    Sensors s;
+    s.time = n * spec.sim.step;
+    s.leg_count = 4;
+    for (int leg = 0; leg < 4; ++leg) s.legs[leg].foot_contact = down(leg, n);
+    estimator.update(s);
+  }
+  const Estimate before = estimator.estimate();
+  ASSERT_EQ(before.legs[1].phase, Phase::Ground);
+  estimator.regroup(gait_named("bound").groups);
+  const Estimate& e = estimator.estimate();
+  ASSERT_EQ(e.virtual_leg_count, 2);
+  EXPECT_EQ(e.virtual_legs[0].phase, Phase::Sky);
+  EXPECT_EQ(e.virtual_legs[1].phase, Phase::Ground);
+  EXPECT_FALSE(e.virtual_legs[1].edge.touchdown);  // no edge from the regrouping itself
+  EXPECT_DOUBLE_EQ(e.virtual_legs[0].ground_time, (before.legs[0].ground_time + before.legs[2].ground_time) / 2);
+  EXPECT_DOUBLE_EQ(e.virtual_legs[1].ground_time, (before.legs[1].ground_time + before.legs[3].ground_time) / 2);
+  EXPECT_THROW(estimator.regroup({{0, 7}}), std::invalid_argument);
+}
+
 TEST(Estimator, EachLegAloneIsAVirtualLegWithTheLegsOwnPhase) {
   // The biped's grouping: its virtual legs are its legs.
   const RobotSpec spec = test::shipped_robot("biped.toml");

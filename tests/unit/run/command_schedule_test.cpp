@@ -132,6 +132,35 @@ TEST(CommandSchedule, PushesAloneOrWithACommand) {
   EXPECT_PREFIX(error_of("[[command]]\nat_s = 0\npush = { force_n = [1, 0], duration_s = 0.1 }\n", planar), "cmds.toml: command[1].push.force_n:");
 }
 
+TEST(CommandSchedule, GaitSwitchesAloneOrWithACommand) {
+  const RobotSpec spec = test::shipped_robot("quadruped3d.toml");
+  const CommandSchedule s = parse_command_schedule(
+      "[[command]]\nat_s = 5\ngait = \"pace\"\n[[command]]\nat_s = 9\ngait = \"bound\"\nspeed = 1.0\n", "cmds.toml",
+      spec);
+  ASSERT_EQ(s.size(), 2u);
+  EXPECT_EQ(s[0].gait, "pace");
+  EXPECT_FALSE(s[0].sets_command);  // the command in force goes on
+  EXPECT_EQ(s[1].gait, "bound");
+  EXPECT_TRUE(s[1].sets_command);
+  // The speed limit is the gait in force's: the bound's 1.1 m/s in tracking mode.
+  EXPECT_PREFIX(error_of("[[command]]\nat_s = 1\ngait = \"bound\"\ntrack = true\nspeed = 1.3\n", spec),
+                "cmds.toml: command[1].speed: must be within [-1.1, 1.1] m/s (controller.track_max_speed of ");
+  EXPECT_PREFIX(error_of("[[command]]\nat_s = 1\ngait = \"bound\"\n[[command]]\nat_s = 2\ntrack = true\nspeed = 1.3\n",
+                         spec),
+                "cmds.toml: command[2].speed: must be within [-1.1, 1.1]");
+  EXPECT_EQ(error_of("[[command]]\nat_s = 1\ngait = \"gallop\"\n", spec),
+            "cmds.toml: command[1].gait: \"gallop\" is not a gait " + spec.source +
+                " switches to during a run (allowed: trot, pace, bound)");
+  const RobotSpec planar = test::shipped_robot("quadruped2d.toml");
+  EXPECT_EQ(error_of("[[command]]\nat_s = 1\ngait = \"pace\"\n", planar),
+            "cmds.toml: command[1].gait: \"pace\" is not a gait " + planar.source +
+                " switches to during a run (allowed: trot, bound)");
+  const RobotSpec monopod = test::shipped_robot("monopod3d.toml");
+  EXPECT_EQ(error_of("[[command]]\nat_s = 1\ngait = \"trot\"\n", monopod),
+            "cmds.toml: command[1].gait: \"trot\" is not a gait " + monopod.source +
+                " switches to during a run (none: it has no gaits)");
+}
+
 TEST(CommandsStarted, AnEntryStartsAtTheStepThatReachesItsTime) {
   CommandSchedule s(2);
   s[0].at_s = 1.0;

@@ -167,6 +167,29 @@ TEST(GaitSections, TheChosenGaitsValuesReplaceTheFilesAndSetStillWins) {
   EXPECT_EQ(test::shipped_robot("monopod3d.toml").gait, "");
 }
 
+TEST(GaitSections, EachGaitARunMaySwitchToHasItsControllerValues) {
+  const RobotSpec trot = test::shipped_robot("quadruped3d.toml", {{"controller.k1", "90"}});
+  ASSERT_EQ(trot.gait_controllers.size(), 3u);
+  EXPECT_EQ(trot.gait_controllers[0].first, "trot");
+  EXPECT_EQ(trot.controller_for_gait("trot")->extension_force, 400);
+  EXPECT_EQ(trot.controller_for_gait("pace")->extension_force, 150);
+  EXPECT_EQ(trot.controller_for_gait("pace")->pitch_torque_limit, 200);
+  EXPECT_EQ(trot.controller_for_gait("bound")->track_max_speed, 1.1);
+  for (const auto& [gait, controller] : trot.gait_controllers) EXPECT_EQ(controller.k1, 90) << gait;  // --set wins
+  EXPECT_EQ(trot.controller_for_gait("gallop"), nullptr);
+  // A planar robot cannot pace; the robots without gaits have none.
+  const RobotSpec planar = test::shipped_robot("quadruped2d.toml");
+  EXPECT_NE(planar.controller_for_gait("bound"), nullptr);
+  EXPECT_EQ(planar.controller_for_gait("pace"), nullptr);
+  EXPECT_TRUE(test::shipped_robot("biped.toml").gait_controllers.empty());
+  // Only controller values change during a run: a gait table setting another section is no switch.
+  const std::string text = shipped_text("quadruped3d.toml") + "\n[gait.bound.slider]\nmiddle_stop = 0.16\n";
+  const RobotSpec moved = parse_robot_spec(text, "robot.toml", robot_kinds(), {}, "trot");
+  EXPECT_NE(moved.controller_for_gait("pace"), nullptr);
+  EXPECT_EQ(moved.controller_for_gait("bound"), nullptr);
+  EXPECT_TRUE(parse_robot_spec(text, "robot.toml", robot_kinds(), {}, "bound").gait_controllers.empty());
+}
+
 TEST(GaitSections, BadSectionsAreNamedWithTheirGait) {
   const std::string quadruped = shipped_text("quadruped3d.toml");
   auto with = [&](const std::string& section) { return quadruped + "\n" + section + "\n"; };
