@@ -122,7 +122,7 @@ int run_main(int argc, char** argv) {
   app.add_option("study", study_path, "study file (a bare name is also looked up in robots/studies/)")->required();
   app.add_option("--out", out,
                  "CSV to write (default STUDY-NAME.csv here); OUT.md and, for two-axis grids, OUT.png beside it "
-                 "(speed studies: OUT.speed.png)");
+                 "(speed studies: OUT.speed.png; push-recovery studies: OUT.push.png)");
   app.add_option("--jobs", jobs, "worker processes (default: all cores available, here " + std::to_string(jobs) + ")")
       ->check(CLI::Range(1, 1024));
   app.add_option("--perturb", perturb,
@@ -153,8 +153,13 @@ int run_main(int argc, char** argv) {
       "case beyond it is left out with a note, a value no case can run is an error. Such a study adds\n"
       "achieved_speed_mps (mean speed along the command over the second half); one that varies\n"
       "command.speed also draws OUT.speed.png (commanded vs achieved, a line per mode) and its .gp.\n"
+      "Pushes: command.push_impulse_ns (N s over 0.1 s at half the run plus a seeded phase in\n"
+      "[0, 0.6) s; default 0) and command.push_direction_deg (world frame; 2D: 0 or 180). A study\n"
+      "that varies the impulse adds a Push recovery section to OUT.md (per mode and direction the\n"
+      "largest impulse survived, impulse 0 the unpushed twin) and OUT.push.png, a polar plot.\n"
       "Shipped: robots/studies/thesis_table_3_1.toml, thesis_table_3_2.toml, thesis_table_3_3.toml,\n"
-      "thesis_figure_3_1.toml, and speed_*.toml (thesis vs tracking mode, one per robot and gait).\n\n"
+      "thesis_figure_3_1.toml, speed_*.toml and push_*.toml (thesis vs tracking mode, one per robot\n"
+      "and gait).\n\n"
       "Output: one row per case in case order: case, index, the varied parameters, every key of the run\n"
       "summary (as monopod --summary-json), apex_clearance_m, placement_error_m, leg_settle_s, verdict,\n"
       "pitch_ok, hop_ok, placement_ok, then the timing columns wall_s, steps_per_s, realtime_factor (the\n"

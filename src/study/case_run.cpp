@@ -28,6 +28,13 @@ Summary run_study_case(const Study& study, size_t case_index, int seed) {
   if (seed > 0) request.initial = perturbed_start(spec.dim, static_cast<std::uint64_t>(seed), study.perturb_amplitude);
   request.gait = study.gait;
   request.duration_s = study.duration_s;
+  if (command.push_impulse_ns > 0) {
+    const double direction = command.push_direction_deg * std::numbers::pi / 180;
+    const double force = command.push_impulse_ns / kStudyPushDuration;
+    request.pushes.push_back({study_push_time(study.duration_s, seed),
+                              Vec3(force * std::cos(direction), spec.dim == 3 ? force * std::sin(direction) : 0.0, 0),
+                              kStudyPushDuration});
+  }
   StudyMeasures measures(spec, study.duration_s / 2);
   RunOutcome outcome = run_simulation(spec, request, &measures);
   measures.add_to(outcome.summary);

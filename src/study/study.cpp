@@ -81,6 +81,12 @@ const TomlSchema& command_schema() {
        "or controller.track_max_speed when controller.track = true; default min(max_speed, that limit)"},
       {kCommandHeadingKey, Number, "deg", "3D only: direction of travel from the world's x axis; default 0",
        any_finite(), closed(-360, 360)},
+      {kCommandPushImpulseKey, Number, "N s",
+       "a push on the body's centre over 0.1 s at half the run plus a seeded phase in [0, 0.6) s; default 0 (none)",
+       non_negative(), closed(0, 200)},
+      {kCommandPushDirectionKey, Number, "deg",
+       "the push's horizontal direction, world frame, from x (2D: 0 or 180); default 0", any_finite(),
+       closed(-360, 360)},
   });
   return schema;
 }
@@ -399,6 +405,12 @@ CaseCommand read_command(const std::vector<Override>& overrides, const RobotSpec
     if (o.key == kCommandHeadingKey) {
       if (spec.dim != 3) errors.fail(where + ": " + o.key, "only for 3D robots (this study has dim = 2)");
       command.heading_deg = v;
+    } else if (o.key == kCommandPushImpulseKey) {
+      command.push_impulse_ns = v;
+    } else if (o.key == kCommandPushDirectionKey) {
+      if (spec.dim != 3 && v != 0 && std::abs(v) != 180)
+        errors.fail(where + ": " + o.key, "a 2D robot is pushed forward or back: 0 or 180 deg, got " + o.value);
+      command.push_direction_deg = v;
     } else {
       command.speed_mps = v;
     }
@@ -419,6 +431,8 @@ std::string default_parameter(const toml::table& robot_table, const std::string&
                               const std::string& gait) {
   if (key == kCommandSpeedKey) return shortest_decimal(c.command.speed_mps);
   if (key == kCommandHeadingKey) return shortest_decimal(c.command.heading_deg);
+  if (key == kCommandPushImpulseKey) return shortest_decimal(c.command.push_impulse_ns);
+  if (key == kCommandPushDirectionKey) return shortest_decimal(c.command.push_direction_deg);
   return robot_file_value(robot_table, key, gait);
 }
 
@@ -475,6 +489,15 @@ void check_cases(const ValueOrigin& errors, Study& study) {
 }  // namespace
 
 bool is_command_key(const std::string& key) { return key.rfind("command.", 0) == 0; }
+
+double study_push_time(double duration_s, int seed) {
+  const double phase = static_cast<double>((std::abs(seed) * 7919 + 13) % 1000) / 1000;
+  return duration_s / 2 + kStudyPushPhaseWindow * phase;
+}
+
+bool Study::varies_push() const {
+  return std::find(parameter_keys.begin(), parameter_keys.end(), kCommandPushImpulseKey) != parameter_keys.end();
+}
 
 bool Study::varies_speed() const {
   return std::find(parameter_keys.begin(), parameter_keys.end(), kCommandSpeedKey) != parameter_keys.end();

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iterator>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -157,6 +158,96 @@ void speed_section(const Study& study, const StudyTable& table, const std::vecto
   }
 }
 
+// Push recovery (issue 14 item 2): per line (the mode and any fixed
+// parameter) and direction, the largest impulse survived by every run
+// (falls 0) with every smaller impulse survived too, and the first that was not.
+struct PushDirection {
+  double direction_deg = 0;
+  std::vector<std::pair<double, std::string>> impulses;  // N s and "falls/runs", ascending
+  double survived = -1;                                  // N s, -1: not even the smallest
+  std::string first_fall;                                // "12 (3/20)", "" when none fell
+};
+
+struct PushLine {
+  std::string label;
+  double momentum = 0;  // N s: the whole robot's mass times its unpushed speed (NaN without an unpushed case)
+  std::vector<PushDirection> directions;
+};
+
+std::vector<PushLine> push_lines(const Study& study, const StudyTable& table, const std::vector<CsvRow>& rows) {
+  std::vector<PushLine> lines;
+  for (const auto& row : rows) {
+    const RowView v{table, row};
+    const RobotSpec& spec = row_spec(study, row);
+    const CaseCommand& command = study.cases.at(row_case(row)).command;
+    std::string label = std::string(mode_name(spec)) + " mode";
+    for (const auto& key : study.parameter_keys)
+      if (key != kCommandPushImpulseKey && key != kCommandPushDirectionKey && key != "controller.track")
+        label += ", " + key + " = " + v.get(key);
+    auto line = std::find_if(lines.begin(), lines.end(), [&](const PushLine& l) { return l.label == label; });
+    if (line == lines.end())
+      line = lines.insert(lines.end(), PushLine{label, std::numeric_limits<double>::quiet_NaN(), {}});
+    const std::string falls = study.perturb_runs > 0 ? v.get("falls") + "/" + v.get("runs")
+                                                     : (v.get("verdict") == "fell" ? "1/1" : "0/1");
+    if (command.push_impulse_ns == 0) {
+      // The unpushed twin: its speed sets the momentum, and it counts in every direction.
+      const double speed = std::hypot(std::strtod(v.get("speed_x_mean_mps").c_str(), nullptr),
+                                      std::strtod(v.get("speed_y_mean_mps").c_str(), nullptr));
+      line->momentum = spec.total_mass() * speed;
+    }
+    auto direction = std::find_if(line->directions.begin(), line->directions.end(), [&](const PushDirection& d) {
+      return d.direction_deg == command.push_direction_deg;
+    });
+    if (direction == line->directions.end())
+      direction = line->directions.insert(line->directions.end(), PushDirection{command.push_direction_deg, {}, -1, ""});
+    direction->impulses.emplace_back(command.push_impulse_ns, falls);
+  }
+  for (auto& line : lines) {
+    // An unpushed case is every direction's impulse 0.
+    std::vector<std::pair<double, std::string>> unpushed;
+    for (const auto& d : line.directions)
+      for (const auto& i : d.impulses)
+        if (i.first == 0) unpushed.push_back(i);
+    std::erase_if(line.directions, [](const PushDirection& d) {
+      return std::all_of(d.impulses.begin(), d.impulses.end(), [](const auto& i) { return i.first == 0; });
+    });
+    for (auto& d : line.directions) {
+      if (std::none_of(d.impulses.begin(), d.impulses.end(), [](const auto& i) { return i.first == 0; }))
+        d.impulses.insert(d.impulses.end(), unpushed.begin(), unpushed.end());
+      std::sort(d.impulses.begin(), d.impulses.end());
+      for (const auto& [impulse, falls] : d.impulses) {
+        if (falls.rfind("0/", 0) != 0) {
+          d.first_fall = shortest_decimal(impulse) + " (" + falls + ")";
+          break;
+        }
+        d.survived = impulse;
+      }
+    }
+    std::sort(line.directions.begin(), line.directions.end(),
+              [](const PushDirection& a, const PushDirection& b) { return a.direction_deg < b.direction_deg; });
+  }
+  return lines;
+}
+
+void push_section(const Study& study, const StudyTable& table, const std::vector<CsvRow>& rows, std::ostream& out) {
+  out << "\n## Push recovery\n\n"
+      << "Each run pushed once for " << shortest_decimal(kStudyPushDuration) << " s at " << shortest_decimal(study.duration_s / 2)
+      << " s plus a seeded phase in [0, " << shortest_decimal(kStudyPushPhaseWindow)
+      << ") s; a fall anywhere in the run counts. Survived: the largest impulse (N s) with no fall, every smaller one "
+         "(and the unpushed case) without a fall too; first fall: the smallest impulse where some run fell.\n";
+  for (const auto& line : push_lines(study, table, rows)) {
+    out << "\n### " << line.label << "\n\n";
+    if (!std::isnan(line.momentum))
+      out << "A quarter of the robot's momentum at its unpushed speed: " << fixed(shortest_decimal(line.momentum / 4), 2)
+          << " N s.\n\n";
+    out << "| direction (deg) | survived (N s) | first fall (N s, falls/runs) |\n|---|---|---|\n";
+    for (const auto& d : line.directions)
+      out << "| " << shortest_decimal(d.direction_deg) << " | "
+          << (d.survived < 0 ? std::string("none") : shortest_decimal(d.survived)) << " | "
+          << (d.first_fall.empty() ? std::string("none up to the largest") : d.first_fall) << " |\n";
+  }
+}
+
 }  // namespace
 
 std::string study_markdown(const Study& study, const StudyTable& table, const std::vector<CsvRow>& rows) {
@@ -229,7 +320,8 @@ std::string study_markdown(const Study& study, const StudyTable& table, const st
     out << "S: stable, all three conditions met; s: stable, a condition not met; F: fell"
         << (study.perturb_runs > 0 ? " (falls/runs)" : "") << ".\n\n";
   out << "```\n" << condition_definitions(study.limits) << "```\n";
-  if (study.sets_command) speed_section(study, table, rows, out);
+  if (study.varies_speed() || (study.sets_command && !study.varies_push())) speed_section(study, table, rows, out);
+  if (study.varies_push()) push_section(study, table, rows, out);
   return out.str();
 }
 
@@ -317,6 +409,44 @@ std::string write_speed_plot(const Study& study, const StudyTable& table, const 
   return write_gnuplot_figure("speed plot", png_path, "pngcairo size 800,600 font 'sans,10'", script.str());
 }
 
+std::string write_push_plot(const Study& study, const StudyTable& table, const std::vector<CsvRow>& rows,
+                            const std::string& png_path) {
+  if (!study.varies_push()) return "";
+  const std::vector<PushLine> lines = push_lines(study, table, rows);
+  const char* colours[] = {"#1f78b4", "#e66101", "#33a02c", "#6a3d9a", "#b15928", "#e31a1c"};
+  double largest = 1;
+  std::ostringstream script;
+  script << "set title " << gnuplot_quote(figure_title(study)) << "\n"
+         << "set polar\nset angles degrees\nset size square\nset grid polar 45\n"
+         << "unset xtics\nunset ytics\nset border 0\nset key below box\n";
+  for (size_t i = 0; i < lines.size(); ++i) {
+    script << "$line" << i << " << EOD\n";
+    std::string first;
+    for (const auto& d : lines[i].directions) {
+      const double survived = std::max(0.0, d.survived);
+      largest = std::max(largest, survived);
+      const std::string point = shortest_decimal(d.direction_deg) + " " + shortest_decimal(survived) + "\n";
+      if (first.empty()) first = point;
+      script << point;
+    }
+    script << first << "EOD\n";  // closed around
+    if (!std::isnan(lines[i].momentum)) largest = std::max(largest, lines[i].momentum / 4);
+  }
+  script << "set rrange [0:" << shortest_decimal(std::ceil(largest * 1.1)) << "]\n"
+         << "set rtics " << shortest_decimal(std::max(1.0, std::round(largest / 4))) << "\n"
+         << "plot ";
+  for (size_t i = 0; i < lines.size(); ++i) {
+    const std::string colour = colours[i % std::size(colours)];
+    script << (i ? ", \\\n  " : "") << "$line" << i << " using 1:2 with linespoints lw 2 pt 7 lc rgb '" << colour
+           << "' title " << gnuplot_quote(lines[i].label + ": largest impulse survived (N s)");
+    if (!std::isnan(lines[i].momentum))
+      script << ", \\\n  " << shortest_decimal(lines[i].momentum / 4) << " with lines dt 2 lc rgb '" << colour
+             << "' title " << gnuplot_quote("25 % of its momentum");
+  }
+  script << "\n";
+  return write_gnuplot_figure("push-recovery plot", png_path, "pngcairo size 800,700 font 'sans,10'", script.str());
+}
+
 StudyReports write_study_reports(const Study& study, const StudyTable& table, const std::vector<CsvRow>& rows,
                                  const std::string& csv_path) {
   StudyReports reports;
@@ -339,6 +469,10 @@ StudyReports write_study_reports(const Study& study, const StudyTable& table, co
   if (study.varies_speed()) {
     const std::string png = companion_path(csv_path, ".csv", ".speed.png");
     add_figure(png, write_speed_plot(study, table, rows, png));
+  }
+  if (study.varies_push()) {
+    const std::string png = companion_path(csv_path, ".csv", ".push.png");
+    add_figure(png, write_push_plot(study, table, rows, png));
   }
   return reports;
 }

@@ -94,7 +94,7 @@ TEST(ShippedStudies, EveryShippedStudyLoads) {
     EXPECT_NO_THROW(load_study(entry.path().string())) << entry.path();
     ++count;
   }
-  EXPECT_EQ(count, 12u);  // the four thesis studies and the eight speed studies
+  EXPECT_EQ(count, 20u);  // the four thesis studies, the eight speed studies and the eight push studies
 }
 
 // Each robot and gait: thesis and tracking mode, from rest to each mode's top

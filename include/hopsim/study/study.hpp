@@ -30,7 +30,19 @@ struct StabilityLimits {
 struct CaseCommand {
   double speed_mps = 0;    // m/s; unset in the study: min(controller.max_speed, the limit in force), as the executables
   double heading_deg = 0;  // deg from the world's x axis (3D only); unset: 0
+  // A push (push-recovery studies): this impulse over kStudyPushDuration, in
+  // this horizontal direction (world frame, deg from x; 2D: 0 or 180), at
+  // half the run plus a seeded phase (study_push_time). 0 N s: none.
+  double push_impulse_ns = 0;
+  double push_direction_deg = 0;
 };
+
+// A study's push: 0.1 s, at duration/2 plus a phase in [0, 0.6) s (about two
+// hops of every robot) from the run's seed, so the ensemble meets every
+// part of the hop; the second half's statistics then cover the recovery.
+inline constexpr double kStudyPushDuration = 0.1;  // s
+inline constexpr double kStudyPushPhaseWindow = 0.6;  // s
+double study_push_time(double duration_s, int seed);
 
 struct StudyCase {
   std::string id;                             // unique, printable, no commas or quotes
@@ -42,6 +54,8 @@ struct StudyCase {
 // The study keys that set the command, beside the robot-file keys of a case, an axis or [base].
 inline constexpr const char* kCommandSpeedKey = "command.speed";
 inline constexpr const char* kCommandHeadingKey = "command.heading_deg";
+inline constexpr const char* kCommandPushImpulseKey = "command.push_impulse_ns";
+inline constexpr const char* kCommandPushDirectionKey = "command.push_direction_deg";
 bool is_command_key(const std::string& key);
 
 struct GridAxis {
@@ -74,6 +88,7 @@ struct Study {
 
   bool is_grid() const { return !axes.empty(); }
   bool varies_speed() const;  // command.speed is a parameter column: a speed study, with its plot
+  bool varies_push() const;   // command.push_impulse_ns is one: a push-recovery study, with its polar plot
 };
 
 // Loads and validates; throws InputError with one line naming the file, the

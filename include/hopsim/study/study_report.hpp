@@ -1,8 +1,9 @@
 // A study's results for people: the Markdown table in the thesis's layout;
 // for a two-axis grid, the stability map of thesis figure 3.1; for a study
 // that varies command.speed, commanded against achieved speed (a Markdown
-// section and a plot). Written beside the CSV (OUT.csv -> OUT.md, OUT.png,
-// OUT.speed.png).
+// section and a plot); for one that varies command.push_impulse_ns, push
+// recovery (a section and a polar plot). Written beside the CSV (OUT.csv ->
+// OUT.md, OUT.png, OUT.speed.png, OUT.push.png).
 #pragma once
 
 #include <string>
@@ -29,6 +30,13 @@ std::string write_stability_map(const Study& study, const StudyTable& table, con
 // study whose parameters hold command.speed. Returns a warning as the map does.
 std::string write_speed_plot(const Study& study, const StudyTable& table, const std::vector<CsvRow>& rows,
                              const std::string& png_path);
+
+// Push recovery: per line (mode and fixed parameters), the largest impulse
+// survived in each direction as a polar line, and 25 % of the robot's
+// momentum as a dashed circle; for a study whose parameters hold
+// command.push_impulse_ns. Returns a warning as the map does.
+std::string write_push_plot(const Study& study, const StudyTable& table, const std::vector<CsvRow>& rows,
+                            const std::string& png_path);
 
 struct StudyReports {
   std::vector<std::string> written;   // files written
