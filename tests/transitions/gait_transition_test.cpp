@@ -30,6 +30,29 @@ void add_seed(std::string& seeds, int seed) {
 // 10 s plus a phase in [0, 1) s from the seed: the same on every platform.
 double switch_time(int seed) { return 10 + static_cast<double>((seed * 7919 + 13) % 1000) / 1000; }
 
+// The shipped robot file for a gait, in thesis or tracking mode.
+RobotSpec robot(const std::string& file, bool tracking, const std::string& gait) {
+  return test::shipped_robot(file, tracking ? std::vector<Override>{{"controller.track", "true"}} : std::vector<Override>{},
+                             gait);
+}
+
+// Seed `seed`'s run: the program's default command (tracking: 1.0 m/s), perturbed.
+RunRequest seeded_request(const RobotSpec& spec, double duration_s, const std::string& gait, bool tracking, int seed) {
+  RunRequest request = test::forward_run(spec, duration_s, gait);
+  if (tracking) request.command.velocity = {1.0, 0};
+  request.initial = perturbed_start(spec.dim, static_cast<std::uint64_t>(seed), 0.01);
+  return request;
+}
+
+// A command-file entry that only switches the gait.
+TimedCommand gait_switch(double at_s, const std::string& gait) {
+  TimedCommand change;
+  change.at_s = at_s;
+  change.sets_command = false;
+  change.gait = gait;
+  return change;
+}
+
 // A run that did not fall but stopped running: its second half's mean speed
 // below half the command. A trot after a bound can lose its hop this way
 // (its stances shorten until it stands), which no fall test sees.
@@ -48,18 +71,11 @@ struct TransitionFigures {
 
 TransitionFigures run_transitions(const std::string& file, const std::string& from, const std::string& to,
                                   bool tracking) {
-  const RobotSpec spec =
-      test::shipped_robot(file, tracking ? std::vector<Override>{{"controller.track", "true"}} : std::vector<Override>{}, from);
+  const RobotSpec spec = robot(file, tracking, from);
   TransitionFigures figures;
   for (int seed = 1; seed <= kRuns; ++seed) {
-    RunRequest request = test::forward_run(spec, switch_time(seed) + kAfterSwitch, from);
-    if (tracking) request.command.velocity = {1.0, 0};
-    TimedCommand change;
-    change.at_s = switch_time(seed);
-    change.sets_command = false;
-    change.gait = to;
-    request.schedule = {change};
-    request.initial = perturbed_start(spec.dim, static_cast<std::uint64_t>(seed), 0.01);
+    RunRequest request = seeded_request(spec, switch_time(seed) + kAfterSwitch, from, tracking, seed);
+    request.schedule = {gait_switch(switch_time(seed), to)};
     const Summary s = run_simulation(spec, request).summary;
     if (s.number("fell") > 0) {
       ++figures.falls;
@@ -155,21 +171,13 @@ TEST(GaitTransition, PlanarBoundToTrot) {
 // minute, switches 15 s apart (each at a seeded phase), 70 s runs.
 // Falls and stalls together.
 int chain_failures(const std::string& file, const std::vector<std::string>& chain, bool tracking) {
-  const RobotSpec spec =
-      test::shipped_robot(file, tracking ? std::vector<Override>{{"controller.track", "true"}} : std::vector<Override>{}, chain.front());
+  const RobotSpec spec = robot(file, tracking, chain.front());
   int falls = 0, stalls = 0;
   std::string fallen, stalled_seeds;
   for (int seed = 1; seed <= kRuns; ++seed) {
-    RunRequest request = test::forward_run(spec, 70, chain.front());
-    if (tracking) request.command.velocity = {1.0, 0};
-    for (size_t i = 1; i < chain.size(); ++i) {
-      TimedCommand change;
-      change.at_s = switch_time(seed) + 15.0 * static_cast<double>(i - 1);
-      change.sets_command = false;
-      change.gait = chain[i];
-      request.schedule.push_back(change);
-    }
-    request.initial = perturbed_start(spec.dim, static_cast<std::uint64_t>(seed), 0.01);
+    RunRequest request = seeded_request(spec, 70, chain.front(), tracking, seed);
+    for (size_t i = 1; i < chain.size(); ++i)
+      request.schedule.push_back(gait_switch(switch_time(seed) + 15.0 * static_cast<double>(i - 1), chain[i]));
     const Summary s = run_simulation(spec, request).summary;
     if (s.number("fell") > 0) {
       ++falls;
