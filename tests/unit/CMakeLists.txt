@@ -12,7 +12,7 @@ hopsim_add_test(unit_model LABELS unit model SOURCES model/ode_runtime_test.cpp 
   model/model_test.cpp)
 hopsim_add_test(unit_run LABELS unit run SOURCES run/simulation_test.cpp run/summary_test.cpp run/robot_scene_test.cpp
   run/robot_registry_test.cpp run/run_statistics_test.cpp run/telemetry_test.cpp run/run_test.cpp
-  run/command_schedule_test.cpp run/command_statistics_test.cpp run/push_test.cpp)
+  run/command_schedule_test.cpp run/command_statistics_test.cpp run/gait_statistics_test.cpp run/push_test.cpp)
 get_property(robot_programs GLOBAL PROPERTY HOPSIM_ROBOT_PROGRAMS)
 add_dependencies(unit_run ${robot_programs})  # the registry test finds each row's program
 hopsim_add_test(unit_io LABELS unit io SOURCES io/atomic_file_test.cpp io/data_paths_test.cpp io/gnuplot_test.cpp
