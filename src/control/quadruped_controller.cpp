@@ -24,6 +24,7 @@ QuadrupedController::QuadrupedController(const RobotSpec& spec, const MotionComm
       command_(command),
       speed_loop_(spec.controller, spec.sim.step),
       gait_(gait),
+      gait_number_(gait_index(gait.name)),
       axis_count_(spec.dim == 3 ? 2 : 1) {
   check_gait(gait);
   set_virtual_legs(gait.stance_order[0]);
@@ -58,7 +59,7 @@ void QuadrupedController::set_virtual_legs(int first) {
 
 void QuadrupedController::request_gait(const std::string& name) {
   const Gait& gait = gait_named(name);
-  if (!spec_.controller_for_gait(name) || !spec_.controller_for_gait(gait_.name))
+  if (!spec_.controller_for_gait(name))
     throw InputError(spec_.source + ": gait \"" + name +
                      "\": no switch to it during a run (only gaits whose [gait.<name>] tables set controller.* "
                      "keys alone take over during a run)");
@@ -82,22 +83,19 @@ std::optional<std::vector<std::vector<int>>> QuadrupedController::regroup(const 
     gait_ = requested;
   }
   requested_gait_.clear();
+  gait_number_ = gait_index(gait_.name);
   gains_ = *spec_.controller_for_gait(gait_.name);
   speed_loop_.set_gains(gains_);
-  // Lands first: the group whose hips (body frame) the body's roll and pitch
-  // rates lift fastest, dz/dt = y roll_rate - x pitch_rate (small angles);
-  // the other group's retracted feet clear the ground as its side sinks.
-  // Measured (20 runs each, 3D, tracking at 1.0 m/s): trot -> bound falls
-  // 0/20 so and 3/20 with the sinking group first.
-  std::array<double, 2> rise_rate{};
-  for (int g = 0; g < 2; ++g) {
-    const std::vector<int>& legs = gait_.groups[g];
-    std::vector<Vec2> hips;
-    for (int leg : legs) hips.push_back(spec_.hips.at(leg));
-    const Vec2 centre = group_centre(hips);
-    rise_rate[g] = centre.y() * e.angle_rates.x() - centre.x() * e.angle_rates.y();
-  }
-  set_virtual_legs(rise_rate[1] > rise_rate[0] ? 1 : 0);
+  // Lands first: the group whose centre (body frame) the body's roll and
+  // pitch rates lift fastest, dz/dt = y roll_rate - x pitch_rate (small
+  // angles); the other group's retracted feet clear the ground as its side
+  // sinks. Measured (20 runs each, 3D, tracking at 1.0 m/s): trot -> bound
+  // falls 0/20 so and 3/20 with the sinking group first.
+  set_virtual_legs(0);
+  const auto rise_rate = [&](const VirtualLeg& v) {
+    return v.centre.y() * e.angle_rates.x() - v.centre.x() * e.angle_rates.y();
+  };
+  if (rise_rate(virtual_legs_[1]) > rise_rate(virtual_legs_[0])) set_virtual_legs(1);
   machine_.restart_in_flight(0);
   return gait_.groups;
 }
@@ -117,7 +115,7 @@ ControllerOutput QuadrupedController::update(const Estimate& e) {
 
   ControllerOutput output;
   output.trace.leg_state = machine_.state_number();
-  output.trace.gait = gait_index(gait_.name);
+  output.trace.gait = gait_number_;
   const VelocityTargets targets = speed_loop_.update(command_, e);
   SpeedLoop::trace(targets, output.trace);
   // Laws run in the heading frame: the feet go where the body faces.

@@ -28,7 +28,6 @@ Estimator::Estimator(const RobotSpec& spec, const std::vector<std::vector<int>>&
     });
   }
   estimate_.leg_count = spec.leg_count();
-  leg_count_ = spec.leg_count();
   initial_ground_time_ = spec.controller.ground_time;
   set_virtual_legs(virtual_legs, false);
 }
@@ -41,9 +40,9 @@ void Estimator::set_virtual_legs(const std::vector<std::vector<int>>& virtual_le
                                 std::to_string(kMaxLegs));
   for (const std::vector<int>& group : virtual_legs)
     for (int leg : group)
-      if (leg < 0 || leg >= leg_count_)
+      if (leg < 0 || leg >= estimate_.leg_count)
         throw std::invalid_argument("estimator: virtual leg of leg " + std::to_string(leg) + ", the robot has " +
-                                    std::to_string(leg_count_));
+                                    std::to_string(estimate_.leg_count));
   virtual_legs_.clear();
   if (from_legs) estimate_.virtual_legs = {};
   for (size_t g = 0; g < virtual_legs.size(); ++g) {

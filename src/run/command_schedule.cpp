@@ -94,7 +94,7 @@ TimedCommand read_entry(const toml::table& entry, const std::string& where, cons
     timed.gait = read_string(*gait_node, rule, origin);
     std::string switchable;
     for (const auto& [name, unused] : spec.gait_controllers) switchable += (switchable.empty() ? "" : ", ") + name;
-    if (!spec.controller_for_gait(timed.gait) || !spec.controller_for_gait(spec.gait))
+    if (!spec.controller_for_gait(timed.gait))
       origin.fail(rule.key, "\"" + timed.gait + "\" is not a gait " + spec.source + " switches to during a run (" +
                                 (switchable.empty() ? std::string("none: ") + (spec.gait.empty() ? "it has no gaits" : "its gait tables set keys outside [controller]")
                                                     : "allowed: " + switchable) +

@@ -11,7 +11,7 @@ void GaitStatistics::start_gait(int gait) {
   gait_ = gait;
   groups_ = gait >= 0 ? gaits().at(static_cast<size_t>(gait)).groups : std::vector<std::vector<int>>{};
   open_.assign(groups_.size(), GroupStance{});
-  since_switch_.clear();
+  last_stances_.clear();
 }
 
 void GaitStatistics::on_step(const Simulation& sim) {
@@ -58,19 +58,20 @@ void GaitStatistics::on_close(int group, const GroupStance& stance, long step) {
   }
   closed.touchdown_step = first;
   closed.together = closed.together && last - first <= kGroupTouchdownSpread;
-  since_switch_.push_back(closed);
-  if (transitions_.empty() || transitions_.back().established_s >= 0) return;
+  if (transitions_.empty() || transitions_.back().established_s >= 0) return;  // nothing to establish
   GaitTransition& transition = transitions_.back();
-  transition.stances = static_cast<long>(since_switch_.size());
-  // The last stances, one per group, each together and each after another group's.
+  ++transition.stances;
+  // The last stances, one per group, each together and each after another
+  // group's: only the last n are kept (nothing grows with the run).
   const size_t n = groups_.size();
-  if (since_switch_.size() < n) return;
-  const size_t begin = since_switch_.size() - n;
-  for (size_t i = begin; i < since_switch_.size(); ++i) {
-    if (!since_switch_[i].together) return;
-    if (i > begin && since_switch_[i].group == since_switch_[i - 1].group) return;
+  if (last_stances_.size() == n) last_stances_.erase(last_stances_.begin());
+  last_stances_.push_back(closed);
+  if (last_stances_.size() < n) return;
+  for (size_t i = 0; i < n; ++i) {
+    if (!last_stances_[i].together) return;
+    if (i > 0 && last_stances_[i].group == last_stances_[i - 1].group) return;
   }
-  transition.established_s = static_cast<double>(since_switch_[begin].touchdown_step - switch_step_) * step_s_;
+  transition.established_s = static_cast<double>(last_stances_.front().touchdown_step - switch_step_) * step_s_;
 }
 
 void GaitStatistics::add_to(Summary& summary) const {

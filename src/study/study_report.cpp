@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <initializer_list>
 #include <iterator>
 #include <limits>
 #include <map>
@@ -72,13 +73,19 @@ size_t row_case(const CsvRow& row) { return static_cast<size_t>(std::strtoul(row
 const RobotSpec& row_spec(const Study& study, const CsvRow& row) { return study.specs.at(row_case(row)); }
 double row_speed(const Study& study, const CsvRow& row) { return study.cases.at(row_case(row)).command.speed_mps; }
 
-// The parameters a speed line holds fixed, in a line's label: all but the speed and the mode.
-std::string fixed_parameters(const Study& study, const RowView& v) {
-  std::string out;
+// A line's label (speed and push plots): the row's mode and the parameters
+// the line holds fixed, all but the mode and the `varied` ones.
+std::string line_label(const Study& study, const CsvRow& row, const RowView& v,
+                       std::initializer_list<const char*> varied) {
+  std::string out = std::string(mode_name(row_spec(study, row))) + " mode";
   for (const auto& key : study.parameter_keys)
-    if (key != kCommandSpeedKey && key != "controller.track") out += ", " + key + " = " + v.get(key);
+    if (key != "controller.track" && std::none_of(varied.begin(), varied.end(), [&](const char* k) { return key == k; }))
+      out += ", " + key + " = " + v.get(key);
   return out;
 }
+
+// One colour per line of a plot, in line order.
+constexpr const char* kLineColours[] = {"#1f78b4", "#e66101", "#33a02c", "#6a3d9a", "#b15928", "#e31a1c"};
 
 struct SpeedPoint {
   double command = 0;    // m/s
@@ -100,7 +107,7 @@ std::vector<SpeedLine> speed_lines(const Study& study, const StudyTable& table, 
   const size_t std_column = table.column(std::string(kAchievedSpeedKey) + "_std");
   for (const auto& row : rows) {
     const RowView v{table, row};
-    const std::string label = std::string(mode_name(row_spec(study, row))) + " mode" + fixed_parameters(study, v);
+    const std::string label = line_label(study, row, v, {kCommandSpeedKey});
     auto line = std::find_if(lines.begin(), lines.end(), [&](const SpeedLine& l) { return l.label == label; });
     if (line == lines.end()) line = lines.insert(lines.end(), SpeedLine{label, {}});
     SpeedPoint point{row_speed(study, row), v.get(kAchievedSpeedKey), "", ""};
@@ -180,10 +187,7 @@ std::vector<PushLine> push_lines(const Study& study, const StudyTable& table, co
     const RowView v{table, row};
     const RobotSpec& spec = row_spec(study, row);
     const CaseCommand& command = study.cases.at(row_case(row)).command;
-    std::string label = std::string(mode_name(spec)) + " mode";
-    for (const auto& key : study.parameter_keys)
-      if (key != kCommandPushImpulseKey && key != kCommandPushDirectionKey && key != "controller.track")
-        label += ", " + key + " = " + v.get(key);
+    const std::string label = line_label(study, row, v, {kCommandPushImpulseKey, kCommandPushDirectionKey});
     auto line = std::find_if(lines.begin(), lines.end(), [&](const PushLine& l) { return l.label == label; });
     if (line == lines.end())
       line = lines.insert(lines.end(), PushLine{label, std::numeric_limits<double>::quiet_NaN(), {}});
@@ -392,7 +396,6 @@ std::string write_speed_plot(const Study& study, const StudyTable& table, const 
   }
   const double margin = 0.05 * std::max(0.5, highest - lowest);
   auto bound = [](double v) { return shortest_decimal(std::round(v * 1000) / 1000); };  // 1.26, not 1.2599999999999998
-  const char* colours[] = {"#1f78b4", "#e66101", "#33a02c", "#6a3d9a", "#b15928", "#e31a1c"};
   std::ostringstream script;
   script << "set title " << gnuplot_quote(figure_title(study)) << "\n"
          << "set xlabel 'commanded speed (m/s)'\n"
@@ -404,7 +407,7 @@ std::string write_speed_plot(const Study& study, const StudyTable& table, const 
   script << "plot x with lines dt 2 lw 1.5 lc rgb '#808080' title 'achieved = commanded'";
   for (size_t i = 0; i < lines.size(); ++i)
     script << ", \\\n  $mode" << i << " using 1:2:3 with yerrorlines lw 2 pt 7 ps 1.2 lc rgb '"
-           << colours[i % std::size(colours)] << "' title " << gnuplot_quote(lines[i].label);
+           << kLineColours[i % std::size(kLineColours)] << "' title " << gnuplot_quote(lines[i].label);
   script << "\n";
   return write_gnuplot_figure("speed plot", png_path, "pngcairo size 800,600 font 'sans,10'", script.str());
 }
@@ -413,7 +416,6 @@ std::string write_push_plot(const Study& study, const StudyTable& table, const s
                             const std::string& png_path) {
   if (!study.varies_push()) return "";
   const std::vector<PushLine> lines = push_lines(study, table, rows);
-  const char* colours[] = {"#1f78b4", "#e66101", "#33a02c", "#6a3d9a", "#b15928", "#e31a1c"};
   double largest = 1;
   std::ostringstream script;
   script << "set title " << gnuplot_quote(figure_title(study)) << "\n"
@@ -436,7 +438,7 @@ std::string write_push_plot(const Study& study, const StudyTable& table, const s
          << "set rtics " << shortest_decimal(std::max(1.0, std::round(largest / 4))) << "\n"
          << "plot ";
   for (size_t i = 0; i < lines.size(); ++i) {
-    const std::string colour = colours[i % std::size(colours)];
+    const std::string colour = kLineColours[i % std::size(kLineColours)];
     script << (i ? ", \\\n  " : "") << "$line" << i << " using 1:2 with linespoints lw 2 pt 7 lc rgb '" << colour
            << "' title " << gnuplot_quote(lines[i].label + ": largest impulse survived (N s)");
     if (!std::isnan(lines[i].momentum))

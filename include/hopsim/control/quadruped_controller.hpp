@@ -75,6 +75,7 @@ class QuadrupedController final : public Controller {
   MotionCommand command_;
   SpeedLoop speed_loop_;
   Gait gait_;
+  int gait_number_;  // gait_'s index in gaits(), for the trace
   std::string requested_gait_;  // a switch waiting for the next liftoff; empty: none
   std::string then_gait_;       // passing through a gait (Gait::leave_through): the gait to go on to
   int then_after_stances_ = 0;  // stances of it before then

@@ -44,7 +44,6 @@ class Estimator {
   AngleUnwrapper yaw_;
   std::vector<LegFilters> legs_;
   std::vector<VirtualLegMeters> virtual_legs_;
-  int leg_count_;
   double initial_ground_time_;
   Estimate estimate_;
 };

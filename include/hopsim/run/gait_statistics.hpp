@@ -52,7 +52,7 @@ class GaitStatistics final : public StepObserver {
   int gait_ = -2;  // the gait in force (index in gaits()); -2 before the first step
   std::vector<std::vector<int>> groups_;
   std::vector<GroupStance> open_;
-  std::vector<ClosedStance> since_switch_;
+  std::vector<ClosedStance> last_stances_;  // since the switch, at most one per group
   std::vector<GaitTransition> transitions_;
   long switch_step_ = 0;
 };

@@ -120,7 +120,8 @@ struct RobotSpec {
   // Quadruped: each gait a run may switch to, with its controller values
   // (the file's [controller] with its [gait.<name>.controller], --set
   // winning). Only controller values change during a run, so a gait whose
-  // table sets other sections is not listed.
+  // table sets other sections is not listed, and none is when the gait the
+  // run starts with is such a gait: a listed gait is one a run can switch to.
   std::vector<std::pair<std::string, ControllerSpec>> gait_controllers;
   std::vector<Vec2> hips;        // m, (x, y) of each hip relative to the body centre
   BodySpec body;
