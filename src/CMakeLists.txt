@@ -1,5 +1,6 @@
 # One static library per folder; each links only the layers below it:
 #   core <- io <- spec <- model, estimate, control <- run <- study
+#   io <- terrain <- model (the renderer draws its HeightGrid, from core)
 #   core <- io <- render (knows nothing of ODE)
 #   run, render <- window (X11)
 function(hopsim_library name)
@@ -14,6 +15,7 @@ endfunction()
 add_subdirectory(core)
 add_subdirectory(io)
 add_subdirectory(spec)
+add_subdirectory(terrain)
 add_subdirectory(model)
 add_subdirectory(estimate)
 add_subdirectory(control)

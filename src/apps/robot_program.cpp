@@ -29,6 +29,7 @@
 #include "hopsim/run/robot_registry.hpp"
 #include "hopsim/spec/robot_spec.hpp"
 #include "hopsim/run/push.hpp"
+#include "hopsim/terrain/terrain_file.hpp"
 #include "hopsim/run/run.hpp"
 #include "hopsim/run/summary.hpp"
 #include "hopsim/run/telemetry.hpp"
@@ -57,6 +58,7 @@ struct Options {
   std::vector<double> target;
   std::vector<std::string> waypoints;  // "X,Y" each
   std::vector<std::string> pushes;     // "AT_S,FX,FY,FZ,DURATION_S" each
+  std::string terrain_path;
   std::vector<std::string> sets;
   std::string csv_path;
   std::string summary_json_path;
@@ -84,21 +86,29 @@ struct Options {
   std::optional<std::string> window_frames;  // default window_frames
 };
 
-// Renders the states a run (or a log) offers as frames at the chosen rate,
-// with the scene of the spec's registered robot.
+// The spec's registered robot at these poses, on its ground (null: the plane).
+Scene robot_on_ground(const RobotSpec& spec, const BodyPoses& poses, double t,
+                      const std::shared_ptr<const HeightGrid>& ground) {
+  Scene scene = registered_robot(spec.kind).scene(spec, poses, t);
+  scene.ground = ground;
+  return scene;
+}
+
+// Renders the states a run (or a log) offers as frames at the chosen rate.
 class FrameObserver final : public StepObserver {
  public:
-  FrameObserver(const RobotSpec& spec, FrameRecorder& recorder)
-      : spec_(spec), scene_(registered_robot(spec.kind).scene), recorder_(recorder) {}
+  // ground: the terrain's heights (null: the plane).
+  FrameObserver(const RobotSpec& spec, FrameRecorder& recorder, std::shared_ptr<const HeightGrid> ground)
+      : spec_(spec), recorder_(recorder), ground_(std::move(ground)) {}
   void on_step(const Simulation& sim) override { offer(sim.time(), sim.poses()); }
   void offer(double t, const BodyPoses& poses) {
-    while (recorder_.due(t, spec_.sim.step)) recorder_.record(scene_(spec_, poses, t));
+    while (recorder_.due(t, spec_.sim.step)) recorder_.record(robot_on_ground(spec_, poses, t, ground_));
   }
 
  private:
   const RobotSpec& spec_;
-  SceneBuilder scene_;
   FrameRecorder& recorder_;
+  std::shared_ptr<const HeightGrid> ground_;
 };
 
 // Two observers in one pass per step.
@@ -295,14 +305,12 @@ void check_replay_log(const std::string& path, const RobotSpec& spec) {
 
 // Frames from a telemetry log, no physics: the same scenes the live run drew.
 int replay(const RobotEntry& program, const Options& o, const RobotSpec& spec, FrameRecorderOptions frames,
-           WindowSession* window) {
+           WindowSession* window, const std::shared_ptr<const Terrain>& terrain) {
   std::unique_ptr<FrameRecorder> recorder;
+  const std::shared_ptr<const HeightGrid> ground = terrain ? terrain->grid() : nullptr;
+  if (frames.records()) recorder = std::make_unique<FrameRecorder>(frames);
   std::unique_ptr<FrameObserver> observer;
-  if (frames.records()) {
-    recorder = std::make_unique<FrameRecorder>(frames);
-    observer = std::make_unique<FrameObserver>(spec, *recorder);
-  }
-  const SceneBuilder scene = registered_robot(spec.kind).scene;
+  if (recorder) observer = std::make_unique<FrameObserver>(spec, *recorder, ground);
   long rows = 0;
   WindowVerdict verdict = WindowVerdict::Restart;
   while (verdict == WindowVerdict::Restart) {  // r in the window reads the log again from its start
@@ -314,7 +322,7 @@ int replay(const RobotEntry& program, const Options& o, const RobotSpec& spec, F
       if (window) {
         RunStatus status;
         status.time = t;
-        verdict = window->offer(t, [&] { return scene(spec, poses, t); }, status);
+        verdict = window->offer(t, [&] { return robot_on_ground(spec, poses, t, ground); }, status);
       }
     });
   }
@@ -362,6 +370,11 @@ int run(const RobotEntry& program, const Options& o) {
   const CommandSchedule schedule = o.commands_path.empty() ? CommandSchedule{} : load_command_schedule(o.commands_path, spec);
   std::vector<Push> pushes;
   for (const std::string& text : o.pushes) pushes.push_back(parse_push_option(text, spec.dim));
+  std::shared_ptr<const Terrain> terrain;
+  if (!o.terrain_path.empty()) {
+    terrain = std::make_shared<const Terrain>(load_terrain(o.terrain_path), spec.dim);
+    check_terrain_start(*terrain, spec);
+  }
   const FrameRecorderOptions frames = frame_options(o, spec);
   check_window_options(o, frames);
   if (!o.replay_path.empty() && !frames.records() && !o.window)
@@ -376,7 +389,7 @@ int run(const RobotEntry& program, const Options& o) {
   if (o.window) window = std::make_unique<WindowSession>(window_options(program, o, spec, frames, command));
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
-  if (!o.replay_path.empty()) return replay(program, o, spec, frames, window.get());
+  if (!o.replay_path.empty()) return replay(program, o, spec, frames, window.get(), terrain);
 
   RunRequest request;
   request.command = command;
@@ -385,6 +398,7 @@ int run(const RobotEntry& program, const Options& o) {
   if (o.perturb_seed) request.initial = perturbed_start(spec.dim, static_cast<std::uint64_t>(*o.perturb_seed), o.perturb_amplitude);
   if (!program.kind.gaits.empty()) request.gait = o.gait;
   request.duration_s = o.duration;
+  request.terrain = terrain;
 
   // Inputs are valid: only now create outputs. The window only watches the
   // run (after the telemetry has seen each step); r in it starts the run and
@@ -395,7 +409,7 @@ int run(const RobotEntry& program, const Options& o) {
   std::unique_ptr<FrameObserver> frame_observer;
   if (frames.records()) {
     recorder = std::make_unique<FrameRecorder>(frames);
-    frame_observer = std::make_unique<FrameObserver>(spec, *recorder);
+    frame_observer = std::make_unique<FrameObserver>(spec, *recorder, terrain ? terrain->grid() : nullptr);
   }
   RunOutcome outcome;
   WindowVerdict verdict = WindowVerdict::Restart;
@@ -487,6 +501,9 @@ int run_robot_program(const std::string& name, int argc, char** argv) {
   app.add_option("--push", o.pushes,
                  "push the body: AT_S,FX,FY,FZ,DURATION_S (s, N world frame, s; repeatable; 2D: FY = 0)")
       ->take_all();
+  app.add_option("--terrain", o.terrain_path,
+                 "run on this ground instead of the flat plane: FILE.toml with [[step]], [[slope]], [[gap]], "
+                 "[[stairs]], [rough] (metres and degrees); the robot is blind to it");
   app.add_option("--set", o.sets, "override a robot-file key, KEY=VALUE (repeatable), e.g. controller.ks=2600")
       ->take_all();
   app.add_option("--csv", o.csv_path, "write per-step telemetry to this CSV file (columns: --list-columns)");

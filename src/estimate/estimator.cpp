@@ -70,6 +70,7 @@ const Estimate& Estimator::update(const Sensors& sensors) {
   Estimate& e = estimate_;
   e.time = sensors.time;
   e.position = sensors.body_position;
+  e.ground_height = sensors.ground_height;
   for (int axis = 0; axis < 3; ++axis) {
     e.velocity[axis] = velocity_[axis].update(e.position[axis]);
     e.acceleration[axis] = acceleration_[axis].update(e.velocity[axis]);

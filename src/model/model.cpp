@@ -2,6 +2,7 @@
 
 #include <ode/ode.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -28,6 +29,43 @@ dBodyID make_capsule_body(dWorldID world, double mass, double radius, double len
   return body;
 }
 
+// ODE's heightfield lies in its local x-z plane with y up and its samples
+// centred on the geom. Turned +90 deg about x, local y becomes world z and
+// local z becomes world -y: so ODE gets the grid's rows last first (rows),
+// which keeps each sample where the grid puts it.
+dGeomID make_heightfield(dSpaceID space, dHeightfieldDataID data, const HeightGrid& grid, std::vector<double>& rows) {
+  const double width = grid.x_end() - grid.x0, depth = grid.y_end() - grid.y0;
+  const auto nx = static_cast<size_t>(grid.nx);
+  rows.resize(grid.z.size());
+  for (size_t j = 0; j < static_cast<size_t>(grid.ny); ++j)
+    std::copy_n(grid.z.begin() + static_cast<std::ptrdiff_t>(j * nx), nx,
+                rows.end() - static_cast<std::ptrdiff_t>((j + 1) * nx));
+  const auto [low, high] = std::minmax_element(grid.z.begin(), grid.z.end());
+  // copy = 0: ODE reads rows in place; thickness 1 m below the lowest sample.
+  dGeomHeightfieldDataBuildDouble(data, rows.data(), 0, width, depth, grid.nx, grid.ny, 1.0, 0.0, 1.0, 0);
+  dGeomHeightfieldDataSetBounds(data, *low, *high);
+  dGeomID geom = dCreateHeightfield(space, data, 1);
+  dMatrix3 turn;
+  dRFromAxisAndAngle(turn, 1, 0, 0, std::numbers::pi / 2);
+  dGeomSetRotation(geom, turn);
+  dGeomSetPosition(geom, grid.x0 + width / 2, grid.y0 + depth / 2, 0);
+  return geom;
+}
+
+// A planar robot's ground varies along x only, yet the heightfield's
+// triangles put its contacts a rounding off the robot's plane, and nothing
+// else holds a planar robot upright in roll: each contact is moved onto the
+// part's plane and its normal into it, as the plane z = 0 has them.
+void keep_in_plane(dContactGeom& contact, dGeomID part) {
+  contact.pos[1] = dGeomGetPosition(part)[1];
+  const double length = std::hypot(contact.normal[0], contact.normal[2]);
+  if (length > 0) {
+    contact.normal[0] /= length;
+    contact.normal[2] /= length;
+  }
+  contact.normal[1] = 0;
+}
+
 }  // namespace
 
 struct HopperModel::Ode {
@@ -40,6 +78,7 @@ struct HopperModel::Ode {
 
   explicit Ode(const RobotSpec& spec) : spec(spec) {}
   ~Ode() {
+    if (heightfield) dGeomHeightfieldDataDestroy(heightfield);
     if (contacts) dJointGroupDestroy(contacts);
     if (space) dSpaceDestroy(space);  // destroys its geoms
     if (world) dWorldDestroy(world);  // destroys bodies and joints
@@ -56,6 +95,9 @@ struct HopperModel::Ode {
   dJointGroupID contacts = nullptr;
   bool contacts_pending = false;  // collide() made contacts no step() has consumed yet
   dGeomID ground = nullptr;
+  dHeightfieldDataID heightfield = nullptr;  // the terrain's grid, when there is one (ODE reads it in place)
+  std::vector<double> heightfield_rows;      // the grid's rows as ODE reads them
+  const Terrain* terrain = nullptr;
   dBodyID body = nullptr;
   dGeomID body_geom = nullptr;
   std::vector<Leg> legs;
@@ -67,7 +109,7 @@ struct HopperModel::Ode {
 
 // What ODE refuses while the robot is built (an OdeError) leaves nothing
 // behind: ode_ holds each object as it is made, and its destructor frees them.
-HopperModel::HopperModel(const RobotSpec& spec, const InitialConditions& initial)
+HopperModel::HopperModel(const RobotSpec& spec, const InitialConditions& initial, const Terrain* terrain)
     : bodies_(model_bodies(spec.leg_count())), ode_(std::make_unique<Ode>(spec)) {
   ensure_ode_initialised();
   Ode& o = *ode_;
@@ -78,12 +120,25 @@ HopperModel::HopperModel(const RobotSpec& spec, const InitialConditions& initial
   dWorldSetContactSurfaceLayer(o.world, spec.contact.surface_layer);
   o.space = dSimpleSpaceCreate(nullptr);
   o.contacts = dJointGroupCreate(0);
-  o.ground = dCreatePlane(o.space, 0, 0, 1, 0);
+  o.terrain = terrain;
+  if (terrain) {
+    o.heightfield = dGeomHeightfieldDataCreate();
+    o.ground = make_heightfield(o.space, o.heightfield, *terrain->grid(), o.heightfield_rows);
+  } else {
+    o.ground = dCreatePlane(o.space, 0, 0, 1, 0);
+  }
   o.contact_buffer.resize(spec.contact.max_points);
 
-  const Vec3 origin = {spec.body.position[0] + initial.position_offset[0],
-                       spec.body.position[1] + initial.position_offset[1],
-                       spec.body.position[2] + initial.position_offset[2]};
+  Vec3 origin = {spec.body.position[0] + initial.position_offset[0],
+                 spec.body.position[1] + initial.position_offset[1],
+                 spec.body.position[2] + initial.position_offset[2]};
+  // On uneven ground the robot starts as high above its highest foot's ground as above the plane.
+  if (terrain) {
+    double ground = terrain->surface(origin[0], origin[1]);
+    for (const Vec2& hip : spec.hips)
+      ground = std::max(ground, terrain->surface(origin[0] + hip[0], origin[1] + hip[1]));
+    origin[2] += ground;
+  }
   o.body = dBodyCreate(o.world);
   dMass body_mass;
   dMassSetBoxTotal(&body_mass, spec.body.mass, spec.body.size[0], spec.body.size[1], spec.body.size[2]);
@@ -177,6 +232,7 @@ void HopperModel::Ode::handle_pair(dGeomID a, dGeomID b) {
       contact.surface.soft_cfm = spec.contact.soft_cfm;
     }
     contact.geom = contact_buffer[i];
+    if (terrain && spec.dim == 2) keep_in_plane(contact.geom, part);
     dJointID joint = dJointCreateContact(world, contacts, &contact);
     dJointAttach(joint, part_body, nullptr);
   }
@@ -200,6 +256,7 @@ Sensors HopperModel::read_sensors(double time) const {
   s.body_position = {p[0], p[1], p[2]};
   s.body_rotation = rotation_from_ode(dBodyGetRotation(o.body));
   s.body_contact = o.body_contact;
+  if (o.terrain) s.ground_height = o.terrain->surface(p[0], p[1]);
   s.leg_count = static_cast<int>(o.legs.size());
   for (size_t i = 0; i < o.legs.size(); ++i) {
     const Ode::Leg& leg = o.legs[i];

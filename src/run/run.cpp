@@ -10,6 +10,7 @@
 #include "hopsim/run/command_statistics.hpp"
 #include "hopsim/run/gait_statistics.hpp"
 #include "hopsim/run/run_statistics.hpp"
+#include "hopsim/run/terrain_statistics.hpp"
 
 namespace hopsim {
 
@@ -61,7 +62,7 @@ RunOutcome run_simulation(const RobotSpec& spec, const RunRequest& request, Step
                           const std::function<std::optional<MotionCommand>()>& live_command,
                           const std::function<std::optional<Push>()>& live_push,
                           const std::function<std::optional<std::string>()>& live_gait) {
-  Simulation sim(spec, request.command, request.initial, request.gait);
+  Simulation sim(spec, request.command, request.initial, request.gait, request.terrain);
   RunStatistics statistics(request.duration_s / 2, spec.leg_count());
   const bool tracking = tracks(spec, request);
   std::vector<Vec2> waypoints = all_waypoints(request);
@@ -70,8 +71,11 @@ RunOutcome run_simulation(const RobotSpec& spec, const RunRequest& request, Step
     command_statistics.emplace(request.duration_s / 2, spec.sim.step, tracking, std::move(waypoints));
   std::optional<GaitStatistics> gait_statistics;
   if (!spec.gait.empty()) gait_statistics.emplace(spec.sim.step);
+  std::optional<TerrainStatistics> terrain_statistics;
+  if (request.terrain) terrain_statistics.emplace();
   Fanout observers({&statistics, command_statistics ? &*command_statistics : nullptr,
-                    gait_statistics ? &*gait_statistics : nullptr, extra});
+                    gait_statistics ? &*gait_statistics : nullptr,
+                    terrain_statistics ? &*terrain_statistics : nullptr, extra});
   const long total_steps = std::lround(request.duration_s / spec.sim.step);
   RunOutcome outcome;
   const auto start = std::chrono::steady_clock::now();
@@ -117,6 +121,7 @@ RunOutcome run_simulation(const RobotSpec& spec, const RunRequest& request, Step
   outcome.summary = make_summary(report);
   if (command_statistics) command_statistics->add_to(outcome.summary);
   if (gait_statistics) gait_statistics->add_to(outcome.summary);
+  if (terrain_statistics) terrain_statistics->add_to(outcome.summary, sim);
   outcome.simulated_s = sim.time();
   return outcome;
 }

@@ -33,7 +33,7 @@ void RunStatistics::add(const Estimate& e) {
   if (!started_) {
     started_ = true;
     on_ground_ = ground;
-    flight_max_z_ = e.position[2];
+    flight_max_z_ = e.position[2] - e.ground_height;
     first_y_ = e.position[1];
   } else if (ground && !on_ground_) {  // touchdown
     if (flight_began_with_liftoff_) {
@@ -47,10 +47,10 @@ void RunStatistics::add(const Estimate& e) {
   } else if (!ground && on_ground_) {  // lift-off
     if (stance_began_with_touchdown_ && in_window) stances_.push_back(t - stance_start_);
     flight_began_with_liftoff_ = true;
-    flight_max_z_ = e.position[2];
+    flight_max_z_ = e.position[2] - e.ground_height;
   }
   on_ground_ = ground;
-  if (!ground) flight_max_z_ = std::max(flight_max_z_, e.position[2]);
+  if (!ground) flight_max_z_ = std::max(flight_max_z_, e.position[2] - e.ground_height);
 
   if (in_window) {
     if (!window_started_) {

@@ -4,6 +4,8 @@
 #include <numbers>
 #include <sstream>
 
+#include "hopsim/core/errors.hpp"
+#include "hopsim/io/number_format.hpp"
 #include "hopsim/model/ode_runtime.hpp"
 #include "hopsim/run/robot_registry.hpp"  // make_controller
 #include "hopsim/spec/gait.hpp"
@@ -19,12 +21,26 @@ constexpr double kMaxHeight = 20;  // m
 bool finite(const Vec3& v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
 }  // namespace
 
+void check_terrain_start(const Terrain& terrain, const RobotSpec& spec) {
+  const Vec3& centre = spec.body.position;
+  if (!terrain.covers(centre[0], centre[1]))
+    throw InputError(terrain.spec().source + ": the robot starts at (" + message_decimal(centre[0]) + ", " +
+                     message_decimal(centre[1]) + ") m, outside the extent");
+  for (const Vec2& hip : spec.hips)
+    if (terrain.in_gap(centre[0] + hip[0]))
+      throw InputError(terrain.spec().source + ": a gap lies under the robot's start (a foot at x = " +
+                       message_decimal(centre[0] + hip[0]) + " m)");
+}
+
 Simulation::Simulation(const RobotSpec& spec, const MotionCommand& command, const InitialConditions& initial,
-                       const std::string& gait)
+                       const std::string& gait, std::shared_ptr<const Terrain> terrain)
     : spec_(spec),
-      model_(spec_, initial),
+      terrain_(std::move(terrain)),
+      model_(spec_, initial, terrain_.get()),
       estimator_(spec_, virtual_leg_groups(spec_.gait, spec_.leg_count())),
-      controller_(make_controller(spec_, command, gait)) {}
+      controller_(make_controller(spec_, command, gait)) {
+  if (terrain_) check_terrain_start(*terrain_, spec_);
+}
 
 bool Simulation::step(StepObserver* observer) {
   if (fall_.fell) return false;
@@ -73,10 +89,14 @@ void Simulation::check_fall(const Estimate& e) {
     fell("|pitch| above 45 deg");
   } else if (std::abs(e.angles.roll) > kFallAngle) {
     fell("|roll| above 45 deg");
+  } else if (terrain_ && !terrain_->covers(e.position[0], e.position[1])) {
+    fell("left the terrain's extent (" + terrain_->spec().source + ")");
+  } else if (terrain_ && e.position[2] < e.ground_height) {
+    fell("fell into a gap (the body below the ground's rim)");
   } else if (true_velocity[0] * true_velocity[0] + true_velocity[1] * true_velocity[1] +
                      true_velocity[2] * true_velocity[2] >
                  kMaxSpeed * kMaxSpeed ||
-             e.position[2] > kMaxHeight) {
+             e.position[2] - e.ground_height > kMaxHeight) {
     std::ostringstream reason;
     reason << "left the sane envelope (speed > " << kMaxSpeed << " m/s or height > " << kMaxHeight << " m)";
     fell(reason.str());

@@ -131,6 +131,10 @@ std::string summary_text(const Summary& s) {
   out << "): " << num("duration_s", 2) << " s planned, " << num("steps", 0) << " steps of "
       << num("step_s", 4) << " s; " << num("wall_s", 3) << " s wall, " << num("realtime_factor", 0)
       << "x real time\n";
+  if (!text("terrain").empty())
+    out << "  terrain " << text("terrain") << ": reached x = " << num("x_end_m", 2) << " m, ground "
+        << num("ground_end_m", 3) << " m there; " << num("touchdowns_in_gaps", 0) << " of " << num("touchdowns", 0)
+        << " touchdowns in gaps\n";
   if (s.number("fell") > 0)
     out << "  result: FELL at " << num("fall_time_s", 3) << " s (" << text("fall_reason") << ")\n";
   else

@@ -19,6 +19,8 @@
 #include "hopsim/core/errors.hpp"
 #include "hopsim/io/toml_schema.hpp"
 #include "hopsim/run/robot_registry.hpp"
+#include "hopsim/run/simulation.hpp"
+#include "hopsim/terrain/terrain_file.hpp"
 #include "hopsim/study/study_measures.hpp"
 
 namespace hopsim {
@@ -52,6 +54,7 @@ const TomlSchema& study_schema() {
       {"study.gait", String, "", "quadruped only: the gait every case runs (default: the first)"},
       {"study.duration_s", Number, "s", "simulated time of each run; default 10", any_finite(), closed(1e-9, 1e6)},
       {"study.robot", String, "", "base robot file, relative to the study file (default: the program's own)"},
+      {"study.terrain", String, "", "terrain file every case runs on, relative to the study file (default: the flat plane)"},
       {"study.perturb", Integer, "runs", "perturbed runs per case, seeds 1..N (0: one unperturbed run)",
        any_finite(), closed(0, kMaxPerturbRuns)},
       {"study.perturb_amplitude", Number, "rad/s", "amplitude of the perturbed start", any_finite(), closed(0, 10)},
@@ -87,6 +90,10 @@ const TomlSchema& command_schema() {
       {kCommandPushDirectionKey, Number, "deg",
        "the push's horizontal direction, world frame, from x (2D: 0 or 180); default 0", any_finite(),
        closed(-360, 360)},
+      {kCommandTerrainScaleKey, Number, "",
+       "with study.terrain: its heights and angles times this (a sweep of one shape's size; negative turns "
+       "a step up into a step down); default 1",
+       any_finite(), closed(-100, 100)},
   });
   return schema;
 }
@@ -235,6 +242,14 @@ void read_settings(const toml::table& root, const std::string& base_directory, c
     study.robot_text = read_input_file(study.robot_path, "robot file");
   } catch (const InputError& e) {
     errors.fail("study.robot", e.what());
+  }
+  const std::string terrain = string_or(root, "study.terrain", errors);
+  if (!terrain.empty()) {
+    try {
+      study.terrain = load_terrain((fs::path(base_directory) / terrain).lexically_normal().string());
+    } catch (const InputError& e) {
+      errors.fail("study.terrain", e.what());
+    }
   }
 }
 
@@ -395,8 +410,8 @@ double command_number(const Override& o, const std::string& where, const ValueOr
 }
 
 // The command a case's runs follow, from its command keys and its validated robot.
-CaseCommand read_command(const std::vector<Override>& overrides, const RobotSpec& spec, const std::string& where,
-                         const ValueOrigin& errors) {
+CaseCommand read_command(const std::vector<Override>& overrides, const RobotSpec& spec, bool has_terrain,
+                         const std::string& where, const ValueOrigin& errors) {
   CaseCommand command;
   command.speed_mps = spec.controller.default_speed();
   for (const auto& o : overrides) {
@@ -407,6 +422,9 @@ CaseCommand read_command(const std::vector<Override>& overrides, const RobotSpec
       command.heading_deg = v;
     } else if (o.key == kCommandPushImpulseKey) {
       command.push_impulse_ns = v;
+    } else if (o.key == kCommandTerrainScaleKey) {
+      if (!has_terrain) errors.fail(where + ": " + o.key, "scales the terrain: give study.terrain");
+      command.terrain_scale = v;
     } else if (o.key == kCommandPushDirectionKey) {
       if (spec.dim != 3 && v != 0 && std::abs(v) != 180)
         errors.fail(where + ": " + o.key, "a 2D robot is pushed forward or back: 0 or 180 deg, got " + o.value);
@@ -433,6 +451,7 @@ std::string default_parameter(const toml::table& robot_table, const std::string&
   if (key == kCommandHeadingKey) return shortest_decimal(c.command.heading_deg);
   if (key == kCommandPushImpulseKey) return shortest_decimal(c.command.push_impulse_ns);
   if (key == kCommandPushDirectionKey) return shortest_decimal(c.command.push_direction_deg);
+  if (key == kCommandTerrainScaleKey) return shortest_decimal(c.command.terrain_scale);
   return robot_file_value(robot_table, key, gait);
 }
 
@@ -456,7 +475,14 @@ void check_cases(const ValueOrigin& errors, Study& study) {
       if (message.rfind("--set ", 0) == 0) message = message.substr(6);
       errors.fail(where, message);
     }
-    c.command = read_command(c.overrides, spec, where, errors);
+    c.command = read_command(c.overrides, spec, study.terrain.has_value(), where, errors);
+    if (study.terrain) {
+      try {
+        check_terrain_start(Terrain(study.terrain->scaled(c.command.terrain_scale), spec.dim), spec);
+      } catch (const InputError& e) {
+        errors.fail("study.terrain", e.what());
+      }
+    }
     study.sets_command = study.sets_command || std::any_of(c.overrides.begin(), c.overrides.end(),
                                                            [](const Override& o) { return is_command_key(o.key); });
     auto speed = std::find_if(c.overrides.begin(), c.overrides.end(),

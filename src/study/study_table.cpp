@@ -66,6 +66,8 @@ StudyTable::StudyTable(const Study& study) : study_(study) {
   std::vector<std::string> keys = probe_keys(study);
   for (const auto& key : kMeasureKeys) keys.push_back(key);
   if (study.sets_command) keys.push_back(kAchievedSpeedKey);  // what run_study_case adds
+  if (study.terrain)  // what a run on a terrain adds (run/terrain_statistics)
+    for (const char* key : {"x_end_m", "touchdowns_in_gaps"}) keys.push_back(key);
   std::vector<std::string> timing;
   header_ = {"case", "index"};
   for (const auto& key : study.parameter_keys) header_.push_back(key);

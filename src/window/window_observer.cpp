@@ -30,7 +30,14 @@ WindowObserver::WindowObserver(WindowSession& session, const RobotSpec& spec) : 
 void WindowObserver::on_step(const Simulation& sim) {
   if (verdict_ != WindowVerdict::Continue) return;
   const SceneBuilder scene = registered_robot(spec_.kind).scene;
-  verdict_ = session_.offer(sim.time(), [&] { return scene(spec_, sim.poses(), sim.time()); }, run_status(sim));
+  verdict_ = session_.offer(
+      sim.time(),
+      [&] {
+        Scene now = scene(spec_, sim.poses(), sim.time());
+        if (sim.terrain()) now.ground = sim.terrain()->grid();
+        return now;
+      },
+      run_status(sim));
 }
 
 }  // namespace hopsim

@@ -42,6 +42,13 @@ TEST_F(BadInput, EveryRobotProgramRejectsBadOptions) {
     std::ofstream(dir_ / "cmds.toml") << "[[command]]\nat_s = 2\n";
     expect_rejected("--commands cmds.toml", "cmds.toml: command[1]: give speed, velocity or waypoints", program);
     fs::remove(dir_ / "cmds.toml");
+    expect_rejected("--terrain /nonexistent.toml", "/nonexistent.toml: cannot open terrain file", program);
+    std::ofstream(dir_ / "ground.toml") << "[[step]]\nx_m = 3\nheight_m = 9\n";
+    expect_rejected("--terrain ground.toml", "ground.toml: step[1].height_m: must be [-2, 2] m, got 9",
+                    program);
+    std::ofstream(dir_ / "ground.toml") << "[[gap]]\nfrom_x_m = -0.5\nto_x_m = 0.5\n";
+    expect_rejected("--terrain ground.toml", "ground.toml: a gap lies under the robot's start", program);
+    fs::remove(dir_ / "ground.toml");
   }
   expect_rejected("--gait gallop", "--gait", "quadruped");
   expect_rejected("--dim 2 --gait pace", "same as --gait trot", "quadruped");

@@ -94,7 +94,9 @@ TEST(ShippedStudies, EveryShippedStudyLoads) {
     EXPECT_NO_THROW(load_study(entry.path().string())) << entry.path();
     ++count;
   }
-  EXPECT_EQ(count, 20u);  // the four thesis studies, the eight speed studies and the eight push studies
+  // The four thesis studies, the eight speed studies, the eight push studies
+  // and the 24 blind-terrain studies (a step, a slope and rough ground for each robot and gait).
+  EXPECT_EQ(count, 44u);
 }
 
 // Each robot and gait: thesis and tracking mode, from rest to each mode's top
@@ -171,6 +173,16 @@ TEST(StudyFiles, GridAxesFollowTheRobotFileOrderAndRangesAreExact) {
   EXPECT_EQ(s.axes[0].values, (std::vector<std::string>{"0.1", "0.2", "0.3", "0.4", "0.5", "0.6", "0.7"}));
   EXPECT_EQ(s.cases.size(), 14u);
   EXPECT_EQ(s.cases[1].id, "body.mass=0.1;controller.k3=1100");
+}
+
+TEST(StudyFiles, ATerrainStudyScalesItsTerrainPerCase) {
+  const Study s = load_study(studies("terrain_step_monopod2d.toml"));
+  ASSERT_TRUE(s.terrain);
+  ASSERT_EQ(s.terrain->steps.size(), 1u);
+  EXPECT_EQ(s.terrain->steps[0].height_m, 0.05);
+  ASSERT_EQ(s.cases.size(), 12u);
+  EXPECT_EQ(s.cases.front().command.terrain_scale, -8);
+  EXPECT_EQ(value(s, s.cases.back().id, "command.terrain_scale"), "8");
 }
 
 TEST(StudyFiles, ConditionsCanBeChanged) {
@@ -257,6 +269,11 @@ INSTANTIATE_TEST_SUITE_P(
                  std::string(kHeader) + "perturb = -3\n[grid]\ncontroller.ks = [2000]\n",
                  {"study.perturb"}},
         BadStudy{"EmptyGrid", std::string(kHeader) + "[grid]\n", {"grid", "empty grid"}},
+        BadStudy{"MissingTerrain",
+                 "[study]\nprogram = \"monopod\"\nterrain = \"nowhere.toml\"\n[grid]\ncontroller.ks = [2000]\n",
+                 {"study.terrain", "nowhere.toml", "cannot open terrain file"}},
+        BadStudy{"TerrainScaleWithoutTerrain", std::string(kHeader) + "[grid]\ncommand.terrain_scale = [1, 2]\n",
+                 {"command.terrain_scale", "give study.terrain"}},
         BadStudy{
             "EmptyAxis", std::string(kHeader) + "[grid]\ncontroller.ks = []\n", {"grid.controller.ks", "empty axis"}},
         BadStudy{"BadRange",

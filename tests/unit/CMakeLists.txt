@@ -3,6 +3,7 @@
 hopsim_add_test(unit_core LABELS unit core SOURCES
   core/filters_test.cpp core/euler_angles_test.cpp core/contact_phase_test.cpp core/geometry_test.cpp)
 hopsim_add_test(unit_spec LABELS unit spec SOURCES spec/robot_spec_test.cpp spec/robot_kind_test.cpp spec/gait_test.cpp)
+hopsim_add_test(unit_terrain LABELS unit terrain SOURCES terrain/terrain_test.cpp terrain/terrain_file_test.cpp)
 hopsim_add_test(unit_estimate LABELS unit estimate SOURCES estimate/estimator_test.cpp)
 hopsim_add_test(unit_control LABELS unit control SOURCES
   control/raibert_laws_test.cpp control/leg_state_machine_test.cpp control/virtual_leg_test.cpp
@@ -12,7 +13,7 @@ hopsim_add_test(unit_model LABELS unit model SOURCES model/ode_runtime_test.cpp 
   model/model_test.cpp)
 hopsim_add_test(unit_run LABELS unit run SOURCES run/simulation_test.cpp run/summary_test.cpp run/robot_scene_test.cpp
   run/robot_registry_test.cpp run/run_statistics_test.cpp run/telemetry_test.cpp run/run_test.cpp
-  run/command_schedule_test.cpp run/command_statistics_test.cpp run/gait_statistics_test.cpp run/push_test.cpp)
+  run/command_schedule_test.cpp run/command_statistics_test.cpp run/gait_statistics_test.cpp run/push_test.cpp run/terrain_run_test.cpp)
 get_property(robot_programs GLOBAL PROPERTY HOPSIM_ROBOT_PROGRAMS)
 add_dependencies(unit_run ${robot_programs})  # the registry test finds each row's program
 hopsim_add_test(unit_io LABELS unit io SOURCES io/atomic_file_test.cpp io/data_paths_test.cpp io/gnuplot_test.cpp

@@ -31,6 +31,7 @@ struct Sensors {
   Vec3 body_position = Vec3::Zero();              // m
   Rotation body_rotation = Rotation::Identity();  // body to world
   bool body_contact = false;              // the body box touches the ground
+  double ground_height = 0;               // m, the ground's height under the body centre (a range finder's)
   int leg_count = 0;
   std::array<LegSensors, kMaxLegs> legs{};
 };
@@ -58,6 +59,7 @@ struct VirtualLegEstimate {
 struct Estimate {
   double time = 0;          // s
   Vec3 position = Vec3::Zero();      // m, body centre
+  double ground_height = 0;          // m, the ground's height under it (Sensors); no controller reads it
   Vec3 velocity = Vec3::Zero();      // m/s, filtered derivative of position
   Vec3 acceleration = Vec3::Zero();  // m/s^2, filtered derivative of velocity
   EulerAngles angles;       // rad; yaw unwrapped

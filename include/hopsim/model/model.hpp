@@ -12,6 +12,7 @@
 #include "hopsim/core/signals.hpp"
 #include "hopsim/model/model_bodies.hpp"
 #include "hopsim/spec/robot_spec.hpp"
+#include "hopsim/terrain/terrain.hpp"
 
 namespace hopsim {
 
@@ -22,7 +23,9 @@ struct InitialConditions {
 
 class HopperModel {
  public:
-  HopperModel(const RobotSpec& spec, const InitialConditions& initial);
+  // terrain: the ground instead of the plane z = 0 (null: the plane); it
+  // must outlive the model. The robot starts raised by its ground's height.
+  HopperModel(const RobotSpec& spec, const InitialConditions& initial, const Terrain* terrain = nullptr);
   ~HopperModel();
   HopperModel(const HopperModel&) = delete;
   HopperModel& operator=(const HopperModel&) = delete;

@@ -3,10 +3,12 @@
 #pragma once
 
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "hopsim/core/geometry.hpp"
+#include "hopsim/core/height_grid.hpp"
 
 namespace hopsim {
 
@@ -36,6 +38,8 @@ struct Scene {
   double time = 0;           // s, simulated time the frame shows
   std::vector<Shape> shapes;  // drawn in order; each casts a shadow
   Vec3 focus = Vec3::Zero();  // m, the point a following camera tracks (the body centre)
+  // The ground's heights where it is not the plane z = 0 (a terrain); null: the plane.
+  std::shared_ptr<const HeightGrid> ground;
 };
 
 }  // namespace hopsim

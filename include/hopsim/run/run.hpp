@@ -6,6 +6,7 @@
 #include <optional>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,7 @@ struct RunRequest {
   std::vector<Push> pushes;  // besides the schedule's
   InitialConditions initial;
   std::string gait;         // quadruped only; empty otherwise
+  std::shared_ptr<const Terrain> terrain;  // the ground; null: the plane z = 0
   double duration_s = 10;   // planned; statistics cover its second half
 };
 

@@ -12,7 +12,7 @@ namespace hopsim {
 
 struct RunMetrics {
   long hops = 0;  // complete flights (lift-off to touchdown), whole run
-  double apex_median_m = 0, apex_min_m = 0, apex_max_m = 0;  // highest body centre per flight
+  double apex_median_m = 0, apex_min_m = 0, apex_max_m = 0;  // highest body centre per flight, above the ground under it
   double pitch_mean_deg = 0, pitch_rms_deg = 0, pitch_max_abs_deg = 0;
   double roll_mean_deg = 0, roll_rms_deg = 0, roll_max_abs_deg = 0;
   double speed_x_mean_mps = 0, speed_y_mean_mps = 0;  // displacement over the window / its length

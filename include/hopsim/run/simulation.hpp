@@ -20,6 +20,10 @@ struct FallInfo {
 
 class Simulation;
 
+// Throws InputError (naming the terrain file) when the robot's start is not
+// on the terrain's ground: outside its extent, or a foot over a gap.
+void check_terrain_start(const Terrain& terrain, const RobotSpec& spec);
+
 // Sees each step's state at time t: sensed, estimated, commanded (and the
 // controller's trace), poses at t.
 class StepObserver {
@@ -31,8 +35,9 @@ class StepObserver {
 class Simulation {
  public:
   // gait: the quadruped's (trot, pace, bound); empty for the other robots.
+  // terrain: the ground (null: the plane z = 0).
   Simulation(const RobotSpec& spec, const MotionCommand& command, const InitialConditions& initial = {},
-             const std::string& gait = "");
+             const std::string& gait = "", std::shared_ptr<const Terrain> terrain = nullptr);
 
   // Senses at t, controls, shows the observer the state at t, then integrates
   // to t + step. Returns false (and integrates nothing) once the robot has fallen.
@@ -59,12 +64,14 @@ class Simulation {
   const FallInfo& fall() const { return fall_; }
   const Controller& controller() const { return *controller_; }
   const std::vector<ModelBody>& bodies() const { return model_.bodies(); }  // in the order of poses()
+  const Terrain* terrain() const { return terrain_.get(); }  // null on the plane
 
  private:
   bool advance(StepObserver* observer);
   void check_fall(const Estimate& e);
 
   RobotSpec spec_;
+  std::shared_ptr<const Terrain> terrain_;
   HopperModel model_;
   Estimator estimator_;
   std::unique_ptr<Controller> controller_;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "hopsim/spec/robot_spec.hpp"
+#include "hopsim/terrain/terrain.hpp"
 
 namespace hopsim {
 
@@ -35,6 +36,7 @@ struct CaseCommand {
   // half the run plus a seeded phase (study_push_time). 0 N s: none.
   double push_impulse_ns = 0;
   double push_direction_deg = 0;
+  double terrain_scale = 1;  // the study's terrain's heights and angles times this
 };
 
 // A study's push: 0.1 s, at duration/2 plus a phase in [0, 0.6) s (about two
@@ -56,6 +58,7 @@ inline constexpr const char* kCommandSpeedKey = "command.speed";
 inline constexpr const char* kCommandHeadingKey = "command.heading_deg";
 inline constexpr const char* kCommandPushImpulseKey = "command.push_impulse_ns";
 inline constexpr const char* kCommandPushDirectionKey = "command.push_direction_deg";
+inline constexpr const char* kCommandTerrainScaleKey = "command.terrain_scale";
 bool is_command_key(const std::string& key);
 
 struct GridAxis {
@@ -73,6 +76,7 @@ struct Study {
   double duration_s = 10;                   // s, each run
   std::string robot_path;                   // base robot file
   std::string robot_text;                   // its contents, read once
+  std::optional<TerrainSpec> terrain;       // study.terrain: the ground every case runs on
   std::vector<std::string> parameter_keys;  // keys any case sets, robot-schema order, command keys last: the parameter columns
   std::vector<GridAxis> axes;               // non-empty for a grid (schema order; the first axis varies slowest)
   std::vector<StudyCase> cases;

@@ -130,7 +130,7 @@ TEST(StudyCommandKeys, HeadingIsFor3dWithinAFullTurn) {
 TEST(StudyCommandKeys, UnknownKeysAndValuesThatAreNotNumbersAreErrors) {
   const std::string unknown = error_of(std::string(kMonopod2d) + "[[case]]\nid = \"a\"\ncommand.sped = 0.5\n");
   EXPECT_TRUE(contains(unknown, "inline.toml: case a: command.sped: unknown key (allowed: command.speed, "
-                                "command.heading_deg, command.push_impulse_ns, command.push_direction_deg)"))
+                                "command.heading_deg, command.push_impulse_ns, command.push_direction_deg, command.terrain_scale)"))
       << unknown;
   const std::string text = error_of(std::string(kMonopod2d) + "[grid]\ncommand.speed = [\"fast\"]\n");
   EXPECT_TRUE(contains(text, "command.speed: must be a number in m/s, got \"fast\"")) << text;

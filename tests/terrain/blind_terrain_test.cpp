@@ -1,0 +1,98 @@
+// Blind robustness (issue 14 item 4): every robot and gait in tracking mode
+// at its running speed, 20 perturbed runs each, over 20 m of a 5 cm step up
+// and down, slopes of +5 and -5 degrees and 2 cm rough ground, none of which
+// it knows. The same runs as the shipped studies robots/studies/terrain_*
+// at scale 1 (and -1), so the figures match the README's table.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "hopsim/run/run.hpp"
+#include "hopsim/terrain/terrain_file.hpp"
+#include "test_support.hpp"
+
+namespace hopsim {
+namespace {
+
+constexpr int kRuns = 20;
+
+struct Robot {
+  const char* file;
+  const char* gait;
+  double speed;  // m/s, its running speed (the push and speed studies')
+};
+
+struct Figures {
+  int falls = 0;
+  int stalls = 0;  // did not fall, but its second half's mean speed fell below half the command
+};
+
+// 23 m at the running speed, plus 3 s: 20 m past the terrain's start at 3 m.
+double duration_for(const Robot& robot) { return 23.0 / robot.speed + 3; }
+
+Figures run_blind(const Robot& robot, const std::string& terrain_file, double scale) {
+  const RobotSpec spec = test::shipped_robot(robot.file, {{"controller.track", "true"}}, robot.gait);
+  const auto terrain = std::make_shared<const Terrain>(
+      load_terrain(std::string(HOPSIM_SOURCE_DIR) + "/robots/terrain/" + terrain_file).scaled(scale), spec.dim);
+  Figures figures;
+  for (int seed = 1; seed <= kRuns; ++seed) {
+    RunRequest request;
+    request.command.velocity = {robot.speed, 0};
+    request.gait = robot.gait;
+    request.duration_s = duration_for(robot);
+    request.terrain = terrain;
+    request.initial = perturbed_start(spec.dim, static_cast<std::uint64_t>(seed), 0.01);
+    const Summary s = run_simulation(spec, request).summary;
+    if (s.number("fell") > 0)
+      ++figures.falls;
+    else if (s.number("speed_x_mean_mps") < 0.5 * robot.speed)
+      ++figures.stalls;
+  }
+  std::printf("%s %s on %s x %g: falls %d/%d, stalls %d\n", robot.file, robot.gait, terrain_file.c_str(), scale,
+              figures.falls, kRuns, figures.stalls);
+  return figures;
+}
+
+struct Measured {
+  int step_up, step_down, slope_up, slope_down, rough;
+};
+
+// Bands: falls (and stalls) at most as measured. The issue's target is 0
+// everywhere; where more fell the README's table says so.
+void expect_blind(const Robot& robot, const Measured& falls, const Measured& stalls = {}) {
+  const auto check = [&](const char* file, double scale, int measured_falls, int measured_stalls) {
+    const Figures f = run_blind(robot, file, scale);
+    EXPECT_LE(f.falls, measured_falls) << file << " x " << scale;
+    EXPECT_LE(f.stalls, measured_stalls) << file << " x " << scale;
+  };
+  check("step_up_5cm.toml", 1, falls.step_up, stalls.step_up);
+  check("step_up_5cm.toml", -1, falls.step_down, stalls.step_down);
+  check("slope_up_5deg.toml", 1, falls.slope_up, stalls.slope_up);
+  check("slope_up_5deg.toml", -1, falls.slope_down, stalls.slope_down);
+  check("rough_2cm.toml", 1, falls.rough, stalls.rough);
+}
+
+// The hoppers meet the target: no fall on any of the five.
+TEST(BlindTerrain, Monopod2D) { expect_blind({"monopod2d.toml", "", 0.5}, {0, 0, 0, 0, 0}); }
+TEST(BlindTerrain, Monopod3D) { expect_blind({"monopod3d.toml", "", 0.5}, {0, 0, 0, 0, 0}); }
+// The biped: 2 of 20 fall on the rough ground (pitched over).
+TEST(BlindTerrain, Biped) { expect_blind({"biped.toml", "", 1.0}, {0, 0, 0, 0, 2}); }
+// The quadruped's gaits fall short: the 3D trot and pace climb the slope
+// badly (16 and 20 of 20), the pace trips on the step up (15), the 3D bound
+// falls on rough ground (20), the 2D trot stops on the climb (20 stalls:
+// thrown back at the slope's foot, it ends standing still with a retracted
+// resting foot on the rising ground).
+TEST(BlindTerrain, Quadruped3DTrot) {
+  expect_blind({"quadruped3d.toml", "trot", 1.0}, {2, 1, 16, 9, 2}, {0, 0, 3, 0, 0});
+}
+TEST(BlindTerrain, Quadruped3DPace) { expect_blind({"quadruped3d.toml", "pace", 1.0}, {15, 0, 20, 1, 9}); }
+TEST(BlindTerrain, Quadruped3DBound) { expect_blind({"quadruped3d.toml", "bound", 1.0}, {0, 0, 3, 3, 20}); }
+TEST(BlindTerrain, Quadruped2DTrot) {
+  expect_blind({"quadruped2d.toml", "trot", 1.0}, {3, 0, 0, 8, 0}, {3, 0, 20, 2, 2});
+}
+TEST(BlindTerrain, Quadruped2DBound) { expect_blind({"quadruped2d.toml", "bound", 1.0}, {0, 0, 2, 1, 6}); }
+
+}  // namespace
+}  // namespace hopsim
