@@ -10,13 +10,16 @@
 #include "hopsim/render/png_image.hpp"
 #include "hopsim/render/shape_mesh.hpp"
 #include "hopsim/render/sky_and_ground.hpp"
+#include "hopsim/render/terrain_mesh.hpp"
 #include "hopsim/render/textures.hpp"
 
 namespace hopsim {
 
 namespace {
 
-constexpr float kShadowIntensity = 0.5f;  // ground brightness inside a shadow, 0..1
+// m: the flat plane reaches this far under the terrain's ends, so no crack
+// opens between their edges (their vertices along the seam differ).
+constexpr double kGroundUnderTerrain = 0.01;
 
 static_assert(sizeof(GLuint) == sizeof(std::uint32_t), "meshes hold GL's index type");
 
@@ -38,7 +41,8 @@ void set_material(const Rgba& color) {
 }
 
 void draw_indexed(GLint components, const float* positions, const float* normals,
-                  const float* texcoords, const std::vector<std::uint32_t>& indices) {
+                  const float* texcoords, const std::vector<std::uint32_t>& indices,
+                  const float* colors = nullptr) {
   glEnableClientState(GL_VERTEX_ARRAY);
   glVertexPointer(components, GL_FLOAT, 0, positions);
   if (normals != nullptr) {
@@ -53,8 +57,100 @@ void draw_indexed(GLint components, const float* positions, const float* normals
   } else {
     glDisableClientState(GL_TEXTURE_COORD_ARRAY);
   }
+  if (colors != nullptr) {
+    glEnableClientState(GL_COLOR_ARRAY);
+    glColorPointer(4, GL_FLOAT, 0, colors);
+  } else {
+    glDisableClientState(GL_COLOR_ARRAY);
+  }
   glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(indices.size()), GL_UNSIGNED_INT,
                  indices.data());
+}
+
+// The terrain's mesh for the last camera position, rebuilt only when the
+// grid or the camera's ground origin (whole tiles) changes: a frame depends
+// on its scene and camera alone, never on earlier frames.
+struct TerrainCache {
+  std::shared_ptr<const HeightGrid> grid;  // held, so its address cannot come back as another grid's
+  GridBends bends;                         // of grid
+  std::optional<Vec3> origin;              // the mesh was built for; none: not built
+  TerrainMesh mesh;
+  std::vector<float> colors;  // rgba per mesh vertex: its shade, halved when textured (doubled back by GL_RGB_SCALE)
+
+  const TerrainMesh& update(const std::shared_ptr<const HeightGrid>& scene_grid, const Vec3& ground_origin,
+                            bool textured) {
+    if (grid != scene_grid) {
+      bends = grid_bends(*scene_grid);
+      grid = scene_grid;
+      origin.reset();
+    }
+    if (origin != ground_origin) {
+      build_terrain_mesh(*grid, bends, ground_origin, mesh);
+      origin = ground_origin;
+      colors.resize(mesh.shades.size() * 4);
+      for (std::size_t v = 0; v < mesh.shades.size(); ++v) {
+        const float shade = mesh.shades[v];
+        for (int channel = 0; channel < 3; ++channel) {
+          colors[4 * v + channel] = textured ? shade / 2 : kFlatGroundColor[channel] * shade;
+        }
+        colors[4 * v + 3] = 1.0f;
+      }
+    }
+    return mesh;
+  }
+};
+
+// Draws the terrain's mesh lit by its vertices' shades: the ground texture
+// times twice the colour (so level ground, colour 0.5, matches the flat
+// plane's texture exactly), or the flat ground colour already shaded.
+void draw_terrain(const TerrainCache& terrain, bool textured) {
+  const TerrainMesh& mesh = terrain.mesh;
+  if (textured) {
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_COMBINE);
+    glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, GL_MODULATE);
+    glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_RGB, GL_TEXTURE);
+    glTexEnvi(GL_TEXTURE_ENV, GL_OPERAND0_RGB, GL_SRC_COLOR);
+    glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE1_RGB, GL_PRIMARY_COLOR);
+    glTexEnvi(GL_TEXTURE_ENV, GL_OPERAND1_RGB, GL_SRC_COLOR);
+    glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_ALPHA, GL_REPLACE);
+    glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_ALPHA, GL_PRIMARY_COLOR);
+    glTexEnvi(GL_TEXTURE_ENV, GL_OPERAND0_ALPHA, GL_SRC_ALPHA);
+    glTexEnvf(GL_TEXTURE_ENV, GL_RGB_SCALE, 2.0f);
+    draw_indexed(3, mesh.positions.data(), nullptr, mesh.texcoords.data(), mesh.indices,
+                 terrain.colors.data());
+    glTexEnvf(GL_TEXTURE_ENV, GL_RGB_SCALE, 1.0f);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+  } else {
+    draw_indexed(3, mesh.positions.data(), nullptr, nullptr, mesh.indices, terrain.colors.data());
+  }
+  glDisableClientState(GL_COLOR_ARRAY);
+}
+
+// Shadows onto the terrain as drawn (and the flat plane beside it), all
+// shapes in one batch of separate triangles; colour and state as set up.
+void draw_shadows_on_terrain(const std::vector<Mesh>& shapes, const TerrainMesh& terrain, bool textured,
+                             std::vector<float>& positions, std::vector<float>& texcoords) {
+  positions.clear();
+  for (const Mesh& mesh : shapes) add_shadow_on_terrain(mesh, terrain, positions);
+  const std::size_t vertices = positions.size() / 3;
+  texcoords.resize(vertices * 2);
+  for (std::size_t v = 0; v < vertices; ++v) {
+    const std::array<float, 2> texcoord =
+        ground_texcoord({positions[3 * v], positions[3 * v + 1], 0.0}, terrain.origin);
+    texcoords[2 * v] = texcoord[0];
+    texcoords[2 * v + 1] = texcoord[1];
+  }
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glVertexPointer(3, GL_FLOAT, 0, positions.data());
+  glDisableClientState(GL_NORMAL_ARRAY);
+  glDisableClientState(GL_COLOR_ARRAY);
+  if (textured) {
+    glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+    glTexCoordPointer(2, GL_FLOAT, 0, texcoords.data());
+  } else {
+    glDisableClientState(GL_TEXTURE_COORD_ARRAY);
+  }
+  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices));
 }
 
 }  // namespace
@@ -70,8 +166,9 @@ struct Renderer::GlResources {
   // Rebuilt every frame; kept to reuse their memory.
   TexturedMesh ground;                  // world coordinates, world-fixed texture
   std::vector<Mesh> shape_meshes;       // one per scene shape, world coordinates
-  std::vector<float> shadow_positions;  // xyz on z = 0
+  std::vector<float> shadow_positions;  // xyz on z = 0 (or on the terrain)
   std::vector<float> shadow_texcoords;  // st, same mapping as the ground
+  TerrainCache terrain;                 // used when a scene has a ground grid
   std::vector<std::uint8_t> rgba_rows;  // readback, top row first once flipped
 
   // The sky depends only on the camera's orientation (the dome moves with
@@ -231,7 +328,14 @@ void Renderer::render(const Scene& scene, const Camera& camera, std::vector<std:
 
   // Ground: unlit like drawstuff's, fading into the haze with distance.
   const Vec3 origin = ground_origin(camera);
-  build_ground(origin, gl.ground);
+  const TerrainMesh* terrain =
+      scene.ground ? &gl.terrain.update(scene.ground, origin, textured) : nullptr;
+  if (terrain != nullptr && !terrain->empty()) {
+    build_ground_beside(origin, terrain->xs.front() + kGroundUnderTerrain,
+                        terrain->xs.back() - kGroundUnderTerrain, gl.ground);
+  } else {
+    build_ground(origin, gl.ground);
+  }
   glDisable(GL_LIGHTING);
   glDisable(GL_CULL_FACE);
   glEnable(GL_FOG);
@@ -249,10 +353,12 @@ void Renderer::render(const Scene& scene, const Camera& camera, std::vector<std:
     glColor4fv(kFlatGroundColor.data());
     draw_indexed(3, gl.ground.positions.data(), nullptr, nullptr, gl.ground.indices);
   }
+  // The terrain: the same texture, shaded by each vertex's tilt to the light.
+  if (terrain != nullptr && !terrain->empty()) draw_terrain(gl.terrain, textured);
 
-  // Shadows: every shape squashed onto z = 0 along the light and drawn as
-  // darkened ground. Overlaps stay one shade (opaque, not blended); the
-  // polygon offset keeps them in front of the coplanar ground.
+  // Shadows: every shape squashed onto z = 0 (or onto the terrain) along the
+  // light and drawn as darkened ground. Overlaps stay one shade (opaque, not
+  // blended); the polygon offset keeps them in front of the coplanar ground.
   if (options_.shadows) {
     if (textured) {
       glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
@@ -265,21 +371,26 @@ void Renderer::render(const Scene& scene, const Camera& camera, std::vector<std:
     glDepthMask(GL_FALSE);
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(-1.0f, -2.0f);
-    for (const Mesh& mesh : gl.shape_meshes) {
-      gl.shadow_positions.resize(mesh.positions.size());
-      gl.shadow_texcoords.resize(mesh.positions.size() / 3 * 2);
-      for (std::size_t v = 0; v < mesh.positions.size() / 3; ++v) {
-        const Vec3 on_ground = shadow_on_ground(
-            {mesh.positions[3 * v], mesh.positions[3 * v + 1], mesh.positions[3 * v + 2]});
-        gl.shadow_positions[3 * v] = static_cast<float>(on_ground[0]);
-        gl.shadow_positions[3 * v + 1] = static_cast<float>(on_ground[1]);
-        gl.shadow_positions[3 * v + 2] = 0.0f;
-        const std::array<float, 2> texcoord = ground_texcoord(on_ground, origin);
-        gl.shadow_texcoords[2 * v] = texcoord[0];
-        gl.shadow_texcoords[2 * v + 1] = texcoord[1];
+    if (terrain != nullptr) {
+      draw_shadows_on_terrain(gl.shape_meshes, *terrain, textured, gl.shadow_positions,
+                              gl.shadow_texcoords);
+    } else {
+      for (const Mesh& mesh : gl.shape_meshes) {
+        gl.shadow_positions.resize(mesh.positions.size());
+        gl.shadow_texcoords.resize(mesh.positions.size() / 3 * 2);
+        for (std::size_t v = 0; v < mesh.positions.size() / 3; ++v) {
+          const Vec3 on_ground = shadow_on_ground(
+              {mesh.positions[3 * v], mesh.positions[3 * v + 1], mesh.positions[3 * v + 2]});
+          gl.shadow_positions[3 * v] = static_cast<float>(on_ground[0]);
+          gl.shadow_positions[3 * v + 1] = static_cast<float>(on_ground[1]);
+          gl.shadow_positions[3 * v + 2] = 0.0f;
+          const std::array<float, 2> texcoord = ground_texcoord(on_ground, origin);
+          gl.shadow_texcoords[2 * v] = texcoord[0];
+          gl.shadow_texcoords[2 * v + 1] = texcoord[1];
+        }
+        draw_indexed(3, gl.shadow_positions.data(), nullptr,
+                     textured ? gl.shadow_texcoords.data() : nullptr, mesh.indices);
       }
-      draw_indexed(3, gl.shadow_positions.data(), nullptr,
-                   textured ? gl.shadow_texcoords.data() : nullptr, mesh.indices);
     }
     glDisable(GL_POLYGON_OFFSET_FILL);
     glDepthMask(GL_TRUE);

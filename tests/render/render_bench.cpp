@@ -1,4 +1,5 @@
-// Frames per second at 640x480: rendering alone, PNG encoding alone (each
+// Frames per second at 640x480: rendering alone (on flat ground, and on a
+// terrain: BM_RenderTerrain), PNG encoding alone (each
 // deflate stage inside the same encoder: SUB filter, PNG framing), and
 // rendering with PNG writing through FrameWriter; the last lines printed
 // compare the deflate stages' file sizes with zlib level 6 and writing with
@@ -16,6 +17,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <string>
 #include <sys/resource.h>
 #include <unistd.h>
@@ -96,6 +98,69 @@ void BM_Render(benchmark::State& state) {
   state.counters["cpu_ms"] = 1000.0 * (process_cpu_seconds() - cpu_started) / state.iterations();
 }
 BENCHMARK(BM_Render)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+enum class BenchGround { Steps, Rough };
+
+// Ground grids like the terrain module's (0.02 m along x): a planar robot's
+// step, pit, stairs and slope along x, or a 3D robot's rough ground.
+std::shared_ptr<const hopsim::HeightGrid> bench_ground(BenchGround kind) {
+  auto grid = std::make_shared<hopsim::HeightGrid>();
+  grid->x0 = -10;
+  grid->dx = 0.02;
+  grid->nx = 5501;  // to x = 100 m
+  const bool rough = kind == BenchGround::Rough;
+  grid->ny = rough ? 201 : 2;
+  grid->y0 = rough ? -10 : -0.5;
+  grid->dy = rough ? 0.1 : 1.0;
+  grid->z.resize(static_cast<std::size_t>(grid->nx) * grid->ny);
+  for (int j = 0; j < grid->ny; ++j) {
+    for (int i = 0; i < grid->nx; ++i) {
+      const double x = grid->x0 + i * grid->dx, y = grid->y0 + j * grid->dy;
+      double z = 0;
+      if (rough) {
+        z = 0.05 * std::sin(9.0 * x + 2 * std::sin(1.3 * y)) * std::cos(7.0 * y + std::sin(0.7 * x));
+      } else {
+        if (i >= 550) z += 0.3;                // step up at x = 1
+        if (i >= 600 && i < 630) z -= 2.0;     // a pit from x = 2 to 2.6
+        for (int riser = 0; riser < 10; ++riser) {
+          if (i >= 700 + 15 * riser) z += 0.1;  // stairs from x = 4, a riser every 0.3 m
+        }
+        if (x > 8) z += 0.1 * (x - 8);         // then a slope
+      }
+      grid->z[static_cast<std::size_t>(j) * grid->nx + i] = z;
+    }
+  }
+  return grid;
+}
+
+// The hopping sequence over a terrain (the mesh is rebuilt as the camera
+// crosses whole metres), against BM_Render's flat ground.
+void BM_RenderTerrain(benchmark::State& state) {
+  hopsim::Renderer renderer(bench_render_options());
+  const hopsim::CameraRig rig = test_rig();
+  const auto ground = bench_ground(static_cast<BenchGround>(state.range(0)));
+  std::vector<std::uint8_t> rgb;
+  int frame = 0;
+  hopsim::Scene first = hopping_scene(0);
+  first.ground = ground;
+  renderer.render(first, hopsim::camera_for(rig, first), rgb);  // warm-up
+  const double cpu_started = process_cpu_seconds();
+  for (auto _ : state) {
+    hopsim::Scene scene = hopping_scene(frame++);
+    scene.ground = ground;
+    renderer.render(scene, hopsim::camera_for(rig, scene), rgb);
+    benchmark::DoNotOptimize(rgb.data());
+  }
+  state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()),
+                                             benchmark::Counter::kIsRate);
+  state.counters["cpu_ms"] = 1000.0 * (process_cpu_seconds() - cpu_started) / state.iterations();
+}
+BENCHMARK(BM_RenderTerrain)
+    ->ArgName("rough")
+    ->Arg(static_cast<int>(BenchGround::Steps))
+    ->Arg(static_cast<int>(BenchGround::Rough))
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // Frames of the hopping sequence, as the writers get them.
 std::vector<std::vector<std::uint8_t>> bench_frames() {
@@ -238,6 +303,12 @@ int main(int argc, char** argv) {
   }
   const double render_fps = reporter.get("BM_Render/real_time", "fps");
   if (render_fps == 0) return 0;
+  for (const auto& [name, counters] : reporter.counters()) {
+    if (name.rfind("BM_RenderTerrain", 0) != 0) continue;
+    const double flat_cpu_ms = reporter.get("BM_Render/real_time", "cpu_ms");
+    std::printf("%s: %.2f ms CPU per frame, %.2fx the flat ground's\n", name.c_str(),
+                counters.at("cpu_ms"), counters.at("cpu_ms") / flat_cpu_ms);
+  }
   for (const auto& [name, counters] : reporter.counters()) {
     if (name.rfind("BM_RenderAndWritePng", 0) != 0) continue;
     const double rate = counters.at("fps");

@@ -22,6 +22,7 @@
 #include "hopsim/render/offscreen_context.hpp"
 #include "hopsim/render/png_image.hpp"
 #include "hopsim/render/renderer.hpp"
+#include "hopsim/render/terrain_mesh.hpp"
 
 namespace hopsim {
 namespace {
@@ -298,6 +299,167 @@ TEST(Renderer, GroundTextureIsFixedToTheWorld) {
   EXPECT_GT(mean_difference(start, render_from_x(0.5)), 10.0);
   // A whole texture repeat (1 m): the same view again.
   EXPECT_LT(mean_difference(start, render_from_x(1.0)), 1.0);
+}
+
+// A planar robot's terrain as the terrain module builds it (0.02 m along x,
+// two rows at y = +-0.5, continued sideways when drawn): flat, a 0.3 m step
+// up at x = 1, then a pit 2 m deep from x = 2 to 2.6, to x = 30.
+std::shared_ptr<const HeightGrid> step_and_pit_ground() {
+  auto grid = std::make_shared<HeightGrid>();
+  grid->x0 = -10;
+  grid->dx = 0.02;
+  grid->nx = 2001;
+  grid->y0 = -0.5;
+  grid->dy = 1.0;
+  grid->ny = 2;
+  for (int j = 0; j < grid->ny; ++j) {
+    for (int i = 0; i < grid->nx; ++i) {
+      double z = i >= 550 ? 0.3 : 0.0;      // x = 1
+      if (i >= 600 && i < 630) z -= 2.0;  // x = 2 .. 2.6
+      grid->z.push_back(z);
+    }
+  }
+  return grid;
+}
+
+constexpr double kPlateau = 0.3;  // m
+const Vec3 kBoxOverPlateau{1.8, 0.5, 0.8};
+
+// A box above the plateau, seen from the low side so the risers face the camera.
+Scene terrain_scene(bool with_ground, bool with_box = true) {
+  Scene scene;
+  if (with_box) {
+    scene.shapes.push_back(
+        {ShapeKind::Box, {0.3, 0.3, 0.3}, {kBoxOverPlateau, {1, 0, 0, 0}}, {0.2f, 0.7f, 0.3f, 1}});
+  }
+  scene.focus = {0.5, 0, 0.5};
+  if (with_ground) scene.ground = step_and_pit_ground();
+  return scene;
+}
+
+Camera terrain_camera() { return camera_for({false, {-1.0, -2.5, 1.6}, {40.0, -25.0, 0.0}}, Scene{}); }
+
+class TerrainFrames : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    directory_ = new TemporaryDirectory();
+    Renderer textured(small_options());
+    const auto through_png = [](Renderer& renderer, const Scene& scene, const std::string& name) {
+      const std::string path = *directory_ / name;
+      write_png(path, renderer.width(), renderer.height(), renderer.render(scene, terrain_camera()));
+      return new RgbImage(read_png(path));
+    };
+    terrain_ = through_png(textured, terrain_scene(true), "terrain.png");
+    flat_ = through_png(textured, terrain_scene(false), "flat.png");
+    bare_terrain_ = through_png(textured, terrain_scene(true, false), "bare_terrain.png");
+    Renderer plain(small_options(false, true));
+    plain_terrain_ = through_png(plain, terrain_scene(true), "terrain_notextures.png");
+  }
+  static void TearDownTestSuite() {
+    delete terrain_;
+    delete flat_;
+    delete bare_terrain_;
+    delete plain_terrain_;
+    delete directory_;
+  }
+  // The pixel a world point projects to; fails the test if it is off the image.
+  static PixelPoint project(const Vec3& world) {
+    const auto point = project_to_pixel(terrain_camera(), kWidth, kHeight, world);
+    EXPECT_TRUE(point && point->x >= 0 && point->x < kWidth && point->y >= 0 && point->y < kHeight)
+        << world.transpose();
+    return point.value_or(PixelPoint{});
+  }
+  // Mean brightness (r + g + b) over points x, y = -2 .. 0, z.
+  static double mean_brightness_along_y(const RgbImage& image, double x, double z) {
+    double sum = 0;
+    int count = 0;
+    for (double y = -2; y <= 0; y += 0.05, ++count) sum += pixel_at(image, project({x, y, z})).sum();
+    return sum / count;
+  }
+
+  static inline TemporaryDirectory* directory_ = nullptr;
+  static inline RgbImage* terrain_ = nullptr;
+  static inline RgbImage* flat_ = nullptr;
+  static inline RgbImage* bare_terrain_ = nullptr;
+  static inline RgbImage* plain_terrain_ = nullptr;
+};
+
+TEST_F(TerrainFrames, ShowTheRiserAndThePitWallDarkerThanTheTreads) {
+  // Both face -x, away from the light: shaded as a shadow is.
+  const double lower_tread = mean_brightness_along_y(*terrain_, 0.7, 0.0);
+  const double plateau = mean_brightness_along_y(*terrain_, 1.4, kPlateau);
+  const double riser = mean_brightness_along_y(*terrain_, 0.99, kPlateau / 2);
+  const double pit_wall = mean_brightness_along_y(*terrain_, 2.595, 0.2);
+  EXPECT_LT(riser, 0.7 * lower_tread);
+  EXPECT_LT(riser, 0.7 * plateau);
+  EXPECT_LT(pit_wall, 0.7 * plateau);
+  // Where the flat ground shows its texture unshaded.
+  EXPECT_LT(riser, 0.7 * mean_brightness_along_y(*flat_, 0.99, 0.0));
+}
+
+TEST_F(TerrainFrames, ShadeLevelGroundLikeTheFlatGroundAndRisersAsAShadow) {
+  // Without textures the shading is the only change to the flat colour.
+  const auto expect_colour = [&](const Vec3& world, float shade) {
+    const Pixel p = pixel_at(*plain_terrain_, project(world));
+    EXPECT_NEAR(p.r, 255 * kFlatGroundColor[0] * shade, 1.5) << world.transpose();
+    EXPECT_NEAR(p.g, 255 * kFlatGroundColor[1] * shade, 1.5) << world.transpose();
+    EXPECT_NEAR(p.b, 255 * kFlatGroundColor[2] * shade, 1.5) << world.transpose();
+  };
+  expect_colour({0.5, -1, 0}, 1.0f);
+  expect_colour({1.5, -1, kPlateau}, 1.0f);
+  expect_colour({0.99, -1, kPlateau / 2}, kShadowIntensity);
+}
+
+TEST_F(TerrainFrames, MatchTheFlatGroundAwayFromTheFeatures) {
+  // The level ground before the step, away from the box's shadow: the same
+  // texture, shading and fog as the flat ground.
+  int compared = 0, max_difference = 0;
+  for (double x = -3; x <= 0.6; x += 0.2) {
+    for (double y = -2; y <= 4; y += 0.2) {
+      const auto point = project_to_pixel(terrain_camera(), kWidth, kHeight, {x, y, 0});
+      if (!point || point->x < 0 || point->x >= kWidth || point->y < 0 || point->y >= kHeight) continue;
+      const Pixel a = pixel_at(*terrain_, *point), b = pixel_at(*flat_, *point);
+      max_difference = std::max({max_difference, std::abs(a.r - b.r), std::abs(a.g - b.g), std::abs(a.b - b.b)});
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 100);
+  EXPECT_LE(max_difference, 2);
+  // The step's region does differ.
+  double difference = 0;
+  int count = 0;
+  for (double y = -2; y <= 0; y += 0.05, ++count) {
+    const PixelPoint at = project({0.99, y, kPlateau / 2});
+    difference += std::abs(pixel_at(*terrain_, at).sum() - pixel_at(*flat_, at).sum());
+  }
+  EXPECT_GT(difference / count, 60);
+}
+
+TEST_F(TerrainFrames, CastTheBoxsShadowOntoThePlateau) {
+  const Vec3 light = toward_light();
+  const Vec3 on_plateau = kBoxOverPlateau - light * ((kBoxOverPlateau.z() - kPlateau) / light.z());
+  const PixelPoint shadow = project(on_plateau);
+  EXPECT_LT(pixel_at(*terrain_, shadow).sum(), 0.75 * pixel_at(*bare_terrain_, shadow).sum());
+  // Not where it would fall on flat ground: that spot lies under the
+  // plateau, and its pixel shows the riser, as without the box.
+  const PixelPoint flat_spot = project(shadow_on_ground(kBoxOverPlateau));
+  EXPECT_EQ(pixel_at(*terrain_, flat_spot), pixel_at(*bare_terrain_, flat_spot));
+  EXPECT_LT(pixel_at(*flat_, flat_spot).sum(), 0.75 * pixel_at(*bare_terrain_, shadow).sum());
+}
+
+TEST(Renderer, TerrainFramesDependOnTheSceneAndCameraOnly) {
+  // Frames depend on the scene and camera only: a renderer that drew the
+  // terrain from elsewhere first gives the same pixels as a fresh one.
+  Renderer travelled(small_options());
+  Renderer fresh(small_options());
+  const Scene scene = terrain_scene(true);
+  Camera far_away = terrain_camera();
+  far_away.xyz[0] += 17.3;
+  travelled.render(scene, far_away);
+  EXPECT_EQ(travelled.render(scene, terrain_camera()), fresh.render(scene, terrain_camera()));
+  // The flat ground again once the scene has no terrain.
+  EXPECT_EQ(travelled.render(terrain_scene(false), terrain_camera()),
+            fresh.render(terrain_scene(false), terrain_camera()));
 }
 
 TEST(Renderer, MissingTextureIsAnEnvironmentErrorNamingTheFile) {

@@ -21,7 +21,7 @@ hopsim_add_test(unit_io LABELS unit io SOURCES io/atomic_file_test.cpp io/data_p
   io/toml_schema_test.cpp)
 hopsim_add_test(unit_render LABELS unit render SOURCES
   render/camera_test.cpp render/shape_mesh_test.cpp render/sky_and_ground_test.cpp render/textures_test.cpp
-  render/png_image_test.cpp render/png_encoder_test.cpp
+  render/png_image_test.cpp render/png_encoder_test.cpp render/terrain_mesh_test.cpp
   LIBRARIES hopsim_render ZLIB::ZLIB)
 hopsim_add_test(unit_study LABELS unit study SOURCES
   study/case_run_test.cpp study/summary_serialization_test.cpp study/worker_pool_test.cpp study/study_csv_test.cpp

@@ -1,7 +1,9 @@
 // Draws a Scene the way ODE's drawstuff does, in OpenGL passes: the sky dome
-// (cached per camera orientation), the tiled ground fading into haze, the
-// shapes' dark shadows flattened onto the ground, then the lit, smooth-shaded
-// shapes. The geometry comes from camera, shape_mesh and sky_and_ground.
+// (cached per camera orientation), the tiled ground fading into haze (with a
+// terrain, Scene::ground, its mesh shaded by tilt and the flat plane beside
+// it), the shapes' dark shadows flattened onto the ground, then the lit,
+// smooth-shaded shapes. The geometry comes from camera, shape_mesh,
+// sky_and_ground and terrain_mesh.
 // Knows nothing of ODE or of robots; pixels come back as RGB8 rows.
 #pragma once
 
