@@ -31,18 +31,20 @@ dBodyID make_capsule_body(dWorldID world, double mass, double radius, double len
 
 // ODE's heightfield lies in its local x-z plane with y up and its samples
 // centred on the geom. Turned +90 deg about x, local y becomes world z and
-// local z becomes world -y: so ODE gets the grid's rows last first (rows),
-// which keeps each sample where the grid puts it.
-dGeomID make_heightfield(dSpaceID space, dHeightfieldDataID data, const HeightGrid& grid, std::vector<double>& rows) {
+// local z becomes world -y: so ODE's row z is the grid's row ny - 1 - z. ODE
+// asks for each height it needs, read from the shared grid in place: no run
+// copies it.
+dReal heightfield_height(void* grid_data, int x, int z) {
+  const HeightGrid& grid = *static_cast<const HeightGrid*>(grid_data);
+  return grid.at(x, grid.ny - 1 - z);
+}
+
+dGeomID make_heightfield(dSpaceID space, dHeightfieldDataID data, const HeightGrid& grid) {
   const double width = grid.x_end() - grid.x0, depth = grid.y_end() - grid.y0;
-  const auto nx = static_cast<size_t>(grid.nx);
-  rows.resize(grid.z.size());
-  for (size_t j = 0; j < static_cast<size_t>(grid.ny); ++j)
-    std::copy_n(grid.z.begin() + static_cast<std::ptrdiff_t>(j * nx), nx,
-                rows.end() - static_cast<std::ptrdiff_t>((j + 1) * nx));
   const auto [low, high] = std::minmax_element(grid.z.begin(), grid.z.end());
-  // copy = 0: ODE reads rows in place; thickness 1 m below the lowest sample.
-  dGeomHeightfieldDataBuildDouble(data, rows.data(), 0, width, depth, grid.nx, grid.ny, 1.0, 0.0, 1.0, 0);
+  // Thickness 1 m below the lowest sample.
+  dGeomHeightfieldDataBuildCallback(data, const_cast<HeightGrid*>(&grid), &heightfield_height, width, depth, grid.nx,
+                                    grid.ny, 1.0, 0.0, 1.0, 0);
   dGeomHeightfieldDataSetBounds(data, *low, *high);
   dGeomID geom = dCreateHeightfield(space, data, 1);
   dMatrix3 turn;
@@ -96,7 +98,6 @@ struct HopperModel::Ode {
   bool contacts_pending = false;  // collide() made contacts no step() has consumed yet
   dGeomID ground = nullptr;
   dHeightfieldDataID heightfield = nullptr;  // the terrain's grid, when there is one (ODE reads it in place)
-  std::vector<double> heightfield_rows;      // the grid's rows as ODE reads them
   const Terrain* terrain = nullptr;
   dBodyID body = nullptr;
   dGeomID body_geom = nullptr;
@@ -123,7 +124,7 @@ HopperModel::HopperModel(const RobotSpec& spec, const InitialConditions& initial
   o.terrain = terrain;
   if (terrain) {
     o.heightfield = dGeomHeightfieldDataCreate();
-    o.ground = make_heightfield(o.space, o.heightfield, *terrain->grid(), o.heightfield_rows);
+    o.ground = make_heightfield(o.space, o.heightfield, *terrain->grid());
   } else {
     o.ground = dCreatePlane(o.space, 0, 0, 1, 0);
   }

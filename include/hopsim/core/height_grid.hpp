@@ -17,7 +17,6 @@ struct HeightGrid {
   double at(int i, int j) const { return z[static_cast<std::size_t>(j) * static_cast<std::size_t>(nx) + static_cast<std::size_t>(i)]; }
   double x_end() const { return x0 + dx * (nx - 1); }
   double y_end() const { return y0 + dy * (ny - 1); }
-  bool covers(double x, double y) const { return x >= x0 && x <= x_end() && y >= y0 && y <= y_end(); }
   // Bilinear between the four samples around (x, y), the point clamped onto the grid.
   double height(double x, double y) const;
 };
