@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <cstdint>
-#include <memory>
 #include <numbers>
 #include <utility>
 
@@ -29,8 +28,7 @@ Summary run_study_case(const Study& study, size_t case_index, int seed) {
   if (seed > 0) request.initial = perturbed_start(spec.dim, static_cast<std::uint64_t>(seed), study.perturb_amplitude);
   request.gait = study.gait;
   request.duration_s = study.duration_s;
-  if (study.terrain)
-    request.terrain = std::make_shared<const Terrain>(study.terrain->scaled(command.terrain_scale), spec.dim);
+  request.terrain = study.terrains.at(case_index);
   if (command.push_impulse_ns > 0) {
     const double direction = command.push_direction_deg * std::numbers::pi / 180;
     const double force = command.push_impulse_ns / kStudyPushDuration;

@@ -476,9 +476,11 @@ void check_cases(const ValueOrigin& errors, Study& study) {
       errors.fail(where, message);
     }
     c.command = read_command(c.overrides, spec, study.terrain.has_value(), where, errors);
+    std::shared_ptr<const Terrain> terrain;
     if (study.terrain) {
       try {
-        check_terrain_start(Terrain(study.terrain->scaled(c.command.terrain_scale), spec.dim), spec);
+        terrain = std::make_shared<const Terrain>(study.terrain->scaled(c.command.terrain_scale), spec.dim);
+        check_terrain_start(*terrain, spec);
       } catch (const InputError& e) {
         errors.fail("study.terrain", e.what());
       }
@@ -501,6 +503,7 @@ void check_cases(const ValueOrigin& errors, Study& study) {
                                                             : default_parameter(robot_table, key, c, study.gait));
     }
     study.specs.push_back(std::move(spec));
+    study.terrains.push_back(std::move(terrain));
     kept.push_back(std::move(c));
   }
   // A speed that no mode of the grid can run is a mistake, not a mode's limit.

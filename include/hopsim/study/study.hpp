@@ -6,6 +6,7 @@
 // writes nothing.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -89,6 +90,9 @@ struct Study {
   double perturb_amplitude = 0.01;  // rad/s
   StabilityLimits limits;
   std::vector<RobotSpec> specs;  // validated spec of each case, same order as cases
+  // Each case's ground (its terrain_scale applied), built once and shared by
+  // its runs; null without study.terrain. Same order as cases.
+  std::vector<std::shared_ptr<const Terrain>> terrains;
 
   bool is_grid() const { return !axes.empty(); }
   bool varies_speed() const;  // command.speed is a parameter column: a speed study, with its plot
