@@ -9,6 +9,7 @@
 #include <memory>
 #include <string>
 
+#include "ensemble.hpp"
 #include "hopsim/run/run.hpp"
 #include "hopsim/terrain/terrain_file.hpp"
 #include "test_support.hpp"
@@ -36,20 +37,16 @@ Figures run_blind(const Robot& robot, const std::string& terrain_file, double sc
   const RobotSpec spec = test::shipped_robot(robot.file, {{"controller.track", "true"}}, robot.gait);
   const auto terrain = std::make_shared<const Terrain>(
       load_terrain(std::string(HOPSIM_SOURCE_DIR) + "/robots/terrain/" + terrain_file).scaled(scale), spec.dim);
+  RunRequest request;
+  request.command.velocity = {robot.speed, 0};
+  request.gait = robot.gait;
+  request.duration_s = duration_for(robot);
+  request.terrain = terrain;
+  const test::Ensemble ensemble = test::run_ensemble(spec, request, kRuns);
   Figures figures;
-  for (int seed = 1; seed <= kRuns; ++seed) {
-    RunRequest request;
-    request.command.velocity = {robot.speed, 0};
-    request.gait = robot.gait;
-    request.duration_s = duration_for(robot);
-    request.terrain = terrain;
-    request.initial = perturbed_start(spec.dim, static_cast<std::uint64_t>(seed), 0.01);
-    const Summary s = run_simulation(spec, request).summary;
-    if (s.number("fell") > 0)
-      ++figures.falls;
-    else if (s.number("speed_x_mean_mps") < 0.5 * robot.speed)
-      ++figures.stalls;
-  }
+  figures.falls = ensemble.falls;
+  for (const Summary& s : ensemble.summaries)
+    if (!(s.number("fell") > 0) && s.number("speed_x_mean_mps") < 0.5 * robot.speed) ++figures.stalls;
   std::printf("%s %s on %s x %g: falls %d/%d, stalls %d\n", robot.file, robot.gait, terrain_file.c_str(), scale,
               figures.falls, kRuns, figures.stalls);
   return figures;
