@@ -7,6 +7,7 @@
 #include <random>
 #include <vector>
 
+#include "hopsim/core/random.hpp"
 #include "hopsim/run/command_statistics.hpp"
 #include "hopsim/run/gait_statistics.hpp"
 #include "hopsim/run/run_statistics.hpp"
@@ -46,8 +47,6 @@ std::vector<Vec2> all_waypoints(const RunRequest& request) {
   return points;
 }
 
-// Uniform in [-1, 1) from 53 random bits: the same on every platform.
-double symmetric_unit(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53 * 2 - 1; }
 
 }  // namespace
 

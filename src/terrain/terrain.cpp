@@ -6,6 +6,7 @@
 #include <random>
 
 #include "hopsim/core/errors.hpp"
+#include "hopsim/core/random.hpp"
 
 namespace hopsim {
 
@@ -28,32 +29,27 @@ TerrainSpec TerrainSpec::scaled(double factor) const {
   return out;
 }
 
-Terrain::Terrain(TerrainSpec spec, int dim) : spec_(std::move(spec)), dim_(dim) {
-  const double half_width = dim_ == 3 ? spec_.half_width_m : kPlanarHalfWidth;
+Terrain::Terrain(TerrainSpec spec, int dim)
+    : spec_(std::move(spec)), dim_(dim), half_width_(dim_ == 3 ? spec_.half_width_m : kPlanarHalfWidth) {
+  const std::optional<TerrainRough>& rough = spec_.rough;
   auto grid = std::make_shared<HeightGrid>();
-  grid->dx = kCell;
   grid->x0 = spec_.from_x_m;
-  grid->nx = static_cast<int>(std::ceil((spec_.to_x_m - spec_.from_x_m) / kCell)) + 1;
-  grid->y0 = -half_width;
-  grid->ny = 2;
-  grid->dy = 2 * half_width;
-  if (spec_.rough) {
-    const TerrainRough& r = *spec_.rough;
-    grid->dx = std::min(kCell, r.wavelength_m / 8);
-    grid->nx = static_cast<int>(std::ceil((spec_.to_x_m - spec_.from_x_m) / grid->dx)) + 1;
-    if (dim_ == 3) {
-      grid->dy = std::clamp(r.wavelength_m / 8, kCell, kRoughCellMax);
-      grid->ny = static_cast<int>(std::ceil(2 * half_width / grid->dy)) + 1;
-      grid->dy = 2 * half_width / (grid->ny - 1);
-    }
-    lattice_nx_ = static_cast<long>(std::ceil((spec_.to_x_m - spec_.from_x_m) / r.wavelength_m)) + 2;
-    lattice_ny_ = dim_ == 3 ? static_cast<long>(std::ceil(2 * half_width / r.wavelength_m)) + 2 : 1;
+  grid->dx = rough ? std::min(kCell, rough->wavelength_m / 8) : kCell;
+  grid->nx = static_cast<int>(std::ceil((spec_.to_x_m - spec_.from_x_m) / grid->dx)) + 1;
+  grid->y0 = -half_width_;
+  // Across, the ground varies only with 3D rough ground: else one cell spans it.
+  const double across = rough && dim_ == 3 ? std::clamp(rough->wavelength_m / 8, kCell, kRoughCellMax) : 2 * half_width_;
+  grid->ny = static_cast<int>(std::ceil(2 * half_width_ / across)) + 1;
+  grid->dy = 2 * half_width_ / (grid->ny - 1);
+  if (rough) {
+    lattice_nx_ = static_cast<long>(std::ceil((spec_.to_x_m - spec_.from_x_m) / rough->wavelength_m)) + 2;
+    lattice_ny_ = dim_ == 3 ? static_cast<long>(std::ceil(2 * half_width_ / rough->wavelength_m)) + 2 : 1;
     if (lattice_nx_ * lattice_ny_ > kMaxSamples)
       throw InputError(spec_.source + ": rough.wavelength_m: " + std::to_string(lattice_nx_ * lattice_ny_) +
                        " lattice points over the extent, at most " + std::to_string(kMaxSamples));
-    std::mt19937_64 rng(r.seed);
+    std::mt19937_64 rng(rough->seed);
     lattice_.resize(static_cast<size_t>(lattice_nx_ * lattice_ny_));
-    for (double& v : lattice_) v = r.amplitude_m * (static_cast<double>(rng() >> 11) * 0x1.0p-53 * 2 - 1);
+    for (double& v : lattice_) v = rough->amplitude_m * symmetric_unit(rng);
   }
   if (static_cast<long>(grid->nx) * grid->ny > kMaxSamples)
     throw InputError(spec_.source + ": " + std::to_string(static_cast<long>(grid->nx) * grid->ny) +
@@ -84,8 +80,7 @@ double Terrain::rough_height(double x, double y) const {
   const double fu = smoothstep(std::clamp(u - static_cast<double>(i), 0.0, 1.0));
   const auto along_x = [&](long j) { return lattice_value(i, j) * (1 - fu) + lattice_value(i + 1, j) * fu; };
   if (dim_ != 3) return along_x(0);
-  const double half_width = spec_.half_width_m;
-  const double v = (y + half_width) / r.wavelength_m;
+  const double v = (y + half_width_) / r.wavelength_m;
   const long j = static_cast<long>(std::floor(v));
   const double fv = smoothstep(std::clamp(v - static_cast<double>(j), 0.0, 1.0));
   return along_x(j) * (1 - fv) + along_x(j + 1) * fv;
@@ -110,8 +105,7 @@ bool Terrain::in_gap(double x) const {
 }
 
 bool Terrain::covers(double x, double y) const {
-  const double half_width = dim_ == 3 ? spec_.half_width_m : kPlanarHalfWidth;
-  return x >= spec_.from_x_m && x <= spec_.to_x_m && std::abs(y) <= half_width;
+  return x >= spec_.from_x_m && x <= spec_.to_x_m && std::abs(y) <= half_width_;
 }
 
 }  // namespace hopsim

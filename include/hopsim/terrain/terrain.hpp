@@ -83,6 +83,7 @@ class Terrain {
 
   TerrainSpec spec_;
   int dim_;
+  double half_width_;  // m, |y| the ground spans: the spec's in 3D, a planar robot's strip in 2D
   std::vector<double> lattice_;  // rough ground's random values, row-major over (lattice_nx_, lattice_ny_)
   long lattice_nx_ = 0, lattice_ny_ = 0;
   std::shared_ptr<const HeightGrid> grid_;
