@@ -263,9 +263,12 @@ WindowOptions window_options(const RobotEntry& program, const Options& o, const 
                              const FrameRecorderOptions& frames, const MotionCommand& command) {
   WindowOptions w;
   w.command = command;
-  w.command_limits = {spec.controller.max_speed, spec.controller.track_max_speed, spec.controller.track, spec.dim == 3};
+  const auto limits_of = [&](const ControllerSpec& controller) {
+    return CommandLimits{controller.max_speed, controller.track_max_speed, spec.controller.track, spec.dim == 3};
+  };
+  w.command_limits = limits_of(spec.controller);
   w.robot_mass = spec.total_mass();
-  for (const auto& [gait, unused] : spec.gait_controllers) w.switchable_gaits.push_back(gait);
+  for (const auto& [gait, controller] : spec.gait_controllers) w.switchable_gaits.emplace_back(gait, limits_of(controller));
   w.dim = spec.dim;
   w.title = "HopSim " + program.kind.name + (o.replay_path.empty() ? "" : " (replay of " + o.replay_path + ")");
   w.render.width = frames.width;

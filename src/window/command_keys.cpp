@@ -44,14 +44,20 @@ std::optional<MotionCommand> command_after(const MotionCommand& command, WindowA
       return next;
     }
     case WindowAction::ToggleTracking: {
-      const bool tracking = !tracking_of(command, limits);
-      next.track = tracking;
-      const double limit = limit_of(tracking, limits);
-      next.velocity = next.velocity.cwiseMax(-limit).cwiseMin(limit);
-      return next;
+      next.track = !tracking_of(command, limits);
+      return command_within(next, limits).value_or(next);
     }
     default: return std::nullopt;
   }
+}
+
+std::optional<MotionCommand> command_within(const MotionCommand& command, const CommandLimits& limits) {
+  if (command.mode != MotionCommand::Mode::Velocity) return std::nullopt;
+  const double limit = limit_of(tracking_of(command, limits), limits);
+  MotionCommand next = command;
+  next.velocity = command.velocity.cwiseMax(-limit).cwiseMin(limit);
+  if (next.velocity == command.velocity) return std::nullopt;
+  return next;
 }
 
 Push push_for_key(double robot_mass_kg, double body_yaw, int dim, double at_s) {

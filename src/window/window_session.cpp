@@ -43,7 +43,8 @@ WindowSession::WindowSession(const WindowOptions& options)
       pacer_(options.realtime_factor),
       opened_(Clock::now()),
       paused_(options.start_paused),
-      live_command_(options.command) {}
+      live_command_(options.command),
+      limits_(options.command_limits) {}
 
 std::optional<MotionCommand> WindowSession::take_command() {
   std::optional<MotionCommand> taken;
@@ -131,6 +132,7 @@ void WindowSession::act(WindowAction action, const Scene& scene) {
       pending_command_.reset();
       pending_push_.reset();
       pending_gait_.reset();
+      limits_ = options_.command_limits;
       break;
     case WindowAction::ToggleFollow: {
       // The view stays where it is; only what it is relative to changes.
@@ -164,12 +166,21 @@ void WindowSession::act(WindowAction action, const Scene& scene) {
       view_changed_ = false;
       const std::string& gait = gaits().at(static_cast<size_t>(gait_key_index(action))).name;
       const auto& allowed = options_.switchable_gaits;
-      if (std::find(allowed.begin(), allowed.end(), gait) != allowed.end()) {
+      const auto chosen = std::find_if(allowed.begin(), allowed.end(), [&](const auto& entry) { return entry.first == gait; });
+      if (chosen != allowed.end()) {
         pending_gait_ = gait;
         std::fprintf(options_.messages, "gait %s at the next liftoff\n", gait.c_str());
+        limits_ = chosen->second;
+        // A faster command than the new gait allows is lowered now, so the keys step from what the robot is told.
+        if (const auto clamped = command_within(live_command_, limits_)) {
+          live_command_ = *clamped;
+          pending_command_ = *clamped;
+          std::fprintf(options_.messages, "%s (the %s's limit)\n",
+                       command_change_message(live_command_, WindowAction::SpeedDown, limits_).c_str(), gait.c_str());
+        }
       } else {
         std::string list;
-        for (const std::string& name : allowed) list += (list.empty() ? "" : ", ") + name;
+        for (const auto& [name, unused] : allowed) list += (list.empty() ? "" : ", ") + name;
         std::fprintf(options_.messages, "gait %s: this robot does not switch to it (%s)\n", gait.c_str(),
                      list.empty() ? "it has no gaits" : ("it switches to " + list).c_str());
       }
@@ -182,11 +193,11 @@ void WindowSession::act(WindowAction action, const Scene& scene) {
     case WindowAction::TurnRight:
     case WindowAction::ToggleTracking:
       view_changed_ = false;
-      if (const auto next = command_after(live_command_, action, options_.command_limits)) {
+      if (const auto next = command_after(live_command_, action, limits_)) {
         live_command_ = *next;
         pending_command_ = *next;
         std::fprintf(options_.messages, "%s\n",
-                     command_change_message(live_command_, action, options_.command_limits).c_str());
+                     command_change_message(live_command_, action, limits_).c_str());
         std::fflush(options_.messages);
       }
       break;

@@ -518,6 +518,21 @@ TEST_F(WindowCli, GaitKeysSwitchTheQuadrupedsGaitAndTheLogShowsIt) {
   EXPECT_TRUE(std::all_of(first_bound, gait.end(), [](double g) { return g == 2; }));
 }
 
+TEST_F(WindowCli, AGaitKeyBringsTheSpeedKeysToTheNewGaitsLimit) {
+  start_xvfb(320, 240);
+  // Tracking mode: the trot's limit is 1.5 m/s, the bound's 1.1 (robots/quadruped3d.toml).
+  start_program({"--window", "--size", "320x240", "--duration", "600", "--track", "--speed", "1.5"}, "quadruped");
+  key("3");
+  EXPECT_EQ(wait_for_line("speed command ", " m/s (the bound's limit)"), "1.1");
+  key("Up");
+  EXPECT_EQ(wait_for_line("speed command ", " m/s"), "1.1") << "the bound's limit holds";
+  key("1");
+  key("Up");
+  EXPECT_EQ(wait_for_line("speed command ", " m/s", 1), "1.2") << "the trot's limit is higher";
+  key("ctrl+x");
+  EXPECT_EQ(wait_exit(), 0) << slurp(dir_ / "err.txt");
+}
+
 TEST_F(WindowCli, AGaitKeySaysWhatTheRobotCannotSwitchTo) {
   start_xvfb(320, 240);
   start_program({"--window", "--size", "320x240", "--duration", "600", "--dim", "2"}, "quadruped");

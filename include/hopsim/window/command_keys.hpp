@@ -34,6 +34,10 @@ struct CommandLimits {
 std::optional<MotionCommand> command_after(const MotionCommand& command, WindowAction action,
                                            const CommandLimits& limits);
 
+// The command with its velocity clamped to the limit of the mode in force,
+// when it was beyond it; empty when it is within (or is a --target run).
+std::optional<MotionCommand> command_within(const MotionCommand& command, const CommandLimits& limits);
+
 // p's push from at_s: to the body's left (world frame, from its yaw) in 3D,
 // forward (+x) in 2D, where the robot cannot move sideways.
 Push push_for_key(double robot_mass_kg, double body_yaw, int dim, double at_s);

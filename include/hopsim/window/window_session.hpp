@@ -37,10 +37,12 @@ struct WindowOptions {
   std::FILE* messages = stdout;   // Ctrl-V's viewpoint, pauses and steps are printed here
   const volatile std::sig_atomic_t* interrupt = nullptr;  // non-zero: stop waiting (a signal came)
   MotionCommand command;          // the run's command at the start: what the command keys change
-  CommandLimits command_limits;
+  CommandLimits command_limits;   // the starting gait's
   double robot_mass = 0;          // kg, the whole robot's: p's push is in proportion to it
   int dim = 3;                    // the robot's: p pushes sideways in 3D, forward in 2D
-  std::vector<std::string> switchable_gaits;  // the gaits 1-3 may switch to (RobotSpec::gait_controllers)
+  // The gaits 1-3 may switch to (RobotSpec::gait_controllers), each with its
+  // own speed limits: the keys use them from the switch on.
+  std::vector<std::pair<std::string, CommandLimits>> switchable_gaits;
 };
 
 enum class WindowVerdict { Continue, Restart, Quit };
@@ -120,6 +122,7 @@ class WindowSession {
   std::optional<MotionCommand> pending_command_;  // set by a key, not yet taken by the run
   std::optional<Push> pending_push_;              // set by p, not yet taken by the run
   std::optional<std::string> pending_gait_;       // set by 1-3, not yet taken by the run
+  CommandLimits limits_;                          // the speed keys' limits: the last chosen gait's
   double last_yaw_ = 0;                           // rad, the body's in the last state offered
 };
 

@@ -77,5 +77,19 @@ TEST(CommandKeys, TTogglesTrackingAndTheLimitWithIt) {
   EXPECT_FALSE(command_after(forward(0.5), WindowAction::Faster, kLimits)) << "not a command key";
 }
 
+TEST(CommandKeys, CommandWithinClampsOnlyWhatIsBeyondTheLimitInForce) {
+  EXPECT_FALSE(command_within(forward(1.0), kLimits)) << "1.0 is within thesis mode's 1.2";
+  EXPECT_EQ(command_within(forward(1.4), kLimits)->velocity, Vec2(1.2, 0));
+  MotionCommand tracking = forward(1.4);
+  tracking.track = true;
+  EXPECT_FALSE(command_within(tracking, kLimits)) << "1.4 is within tracking mode's 1.5";
+  MotionCommand backward = forward(-2.0);
+  EXPECT_EQ(command_within(backward, kLimits)->velocity, Vec2(-1.2, 0));
+  MotionCommand target;
+  target.mode = MotionCommand::Mode::Target;
+  target.target = {50, 0};
+  EXPECT_FALSE(command_within(target, kLimits)) << "a --target run has no speed to clamp";
+}
+
 }  // namespace
 }  // namespace hopsim
