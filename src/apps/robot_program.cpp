@@ -28,6 +28,7 @@
 #include "hopsim/render/frame_recorder.hpp"
 #include "hopsim/run/robot_registry.hpp"
 #include "hopsim/spec/robot_spec.hpp"
+#include "hopsim/run/foothold_map.hpp"
 #include "hopsim/run/push.hpp"
 #include "hopsim/terrain/terrain_file.hpp"
 #include "hopsim/run/run.hpp"
@@ -59,6 +60,7 @@ struct Options {
   std::vector<std::string> waypoints;  // "X,Y" each
   std::vector<std::string> pushes;     // "AT_S,FX,FY,FZ,DURATION_S" each
   std::string terrain_path;
+  bool plan_footholds = false;
   std::vector<std::string> sets;
   std::string csv_path;
   std::string summary_json_path;
@@ -378,6 +380,12 @@ int run(const RobotEntry& program, const Options& o) {
     terrain = std::make_shared<const Terrain>(load_terrain(o.terrain_path), spec.dim);
     check_terrain_start(*terrain, spec);
   }
+  if (o.plan_footholds) {
+    if (!terrain) throw InputError("--plan-footholds: give --terrain (the footholds are planned on it)");
+    // Whether this robot can, asked of a controller that runs nothing.
+    make_controller(spec, command, program.kind.gaits.empty() ? "" : o.gait)
+        ->plan_footholds(foothold_map(*terrain, spec.controller.foothold_margin));
+  }
   const FrameRecorderOptions frames = frame_options(o, spec);
   check_window_options(o, frames);
   if (!o.replay_path.empty() && !frames.records() && !o.window)
@@ -402,6 +410,7 @@ int run(const RobotEntry& program, const Options& o) {
   if (!program.kind.gaits.empty()) request.gait = o.gait;
   request.duration_s = o.duration;
   request.terrain = terrain;
+  request.plan_footholds = o.plan_footholds;
 
   // Inputs are valid: only now create outputs. The window only watches the
   // run (after the telemetry has seen each step); r in it starts the run and
@@ -506,7 +515,10 @@ int run_robot_program(const std::string& name, int argc, char** argv) {
       ->take_all();
   app.add_option("--terrain", o.terrain_path,
                  "run on this ground instead of the flat plane: FILE.toml with [[step]], [[slope]], [[gap]], "
-                 "[[stairs]], [rough] (metres and degrees); the robot is blind to it");
+                 "[[stairs]], [rough] (metres and degrees); the robot is blind to it unless --plan-footholds");
+  app.add_flag("--plan-footholds", o.plan_footholds,
+               "with --terrain: the robot is told the terrain and chooses its speed hop by hop so that its feet "
+               "land clear of gaps and step edges (controller.foothold_*; the 2D monopod and the biped)");
   app.add_option("--set", o.sets, "override a robot-file key, KEY=VALUE (repeatable), e.g. controller.ks=2600")
       ->take_all();
   app.add_option("--csv", o.csv_path, "write per-step telemetry to this CSV file (columns: --list-columns)");

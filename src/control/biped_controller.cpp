@@ -25,6 +25,7 @@ ControllerOutput BipedController::update(const Estimate& e) {
   const double v = e.velocity[0], v_des = targets.placement[0];
   LegCommand& out = output.command.legs[active];
   if (legs_.active_in_stance()) {
+    if (footholds_) footholds_->stance(e, a);
     // Medium limit: the stance leg cannot shorten enough for the retracted
     // resting foot to reach the ground.
     out.slider_lower_stop = slider.middle_stop;
@@ -39,7 +40,10 @@ ControllerOutput BipedController::update(const Estimate& e) {
     out.slider_force = active_flight_slider_force(e.velocity[2], a.slider_position, gains.ks,
                                                   slider.upper_stop, gains.retraction_force);
     // Eq. 2.1 with half the active foot's measured ground time (SPEC section 4).
-    const double p = foot_placement(a.ground_time / 2, v, v_des, gains.k6);
+    double placement_velocity = v_des;
+    if (footholds_)
+      placement_velocity += footholds_->flight_offset(e, {a.ground_time / 2, a.ground_time, targets.desired.x(), v_des}, active);
+    const double p = foot_placement(a.ground_time / 2, v, placement_velocity, gains.k6);
     const double max_angle = spec_.leg.angle_limit_deg * std::numbers::pi / 180;
     const double target = touchdown_leg_angle(p, spec_.placement_radius(), e.angles.pitch, max_angle);
     trace.legs[active].hip_angle_desired[kAxisY] = target;

@@ -16,4 +16,9 @@ void Controller::request_gait(const std::string& gait) {
   throw InputError("gait \"" + gait + "\": this robot has no gaits");
 }
 
+void Controller::plan_footholds(const FootholdMap&) {
+  throw InputError("--plan-footholds: only the planar robots with one flight at a time plan their footholds "
+                   "(the 2D monopod and the biped)");
+}
+
 }  // namespace hopsim

@@ -9,6 +9,11 @@ namespace hopsim {
 MonopodController::MonopodController(const RobotSpec& spec, const MotionCommand& command)
     : spec_(spec), command_(command), speed_loop_(spec.controller, spec.sim.step) {}
 
+void MonopodController::plan_footholds(const FootholdMap& map) {
+  if (spec_.dim != 2) Controller::plan_footholds(map);
+  footholds_.emplace(map, spec_);
+}
+
 ControllerOutput MonopodController::update(const Estimate& e) {
   const ControllerSpec& gains = spec_.controller;
   const LegEstimate& leg = e.legs[0];
@@ -41,7 +46,11 @@ ControllerOutput MonopodController::update(const Estimate& e) {
   for (int i = 0; i < axis_count; ++i) {
     const Axis& a = axes[i];
     if (leg.phase == Phase::Sky) {
-      double p = foot_placement(leg.ground_time, a.velocity, a.velocity_desired, gains.k6);
+      double velocity_desired = a.velocity_desired;
+      if (footholds_ && i == kAxisY)
+        velocity_desired += footholds_->flight_offset(
+            e, {leg.ground_time, leg.ground_time, targets.desired.x(), a.velocity_desired}, 0);
+      double p = foot_placement(leg.ground_time, a.velocity, velocity_desired, gains.k6);
       double target = touchdown_leg_angle(p, spec_.placement_radius(), a.body_angle, max_angle);
       out_trace.hip_angle_desired[i] = target;
       out.hip_torque[i] = leg_servo_torque(leg.hip_angle[i], target, leg.hip_rate[i], gains.k1, gains.k2);
@@ -52,6 +61,7 @@ ControllerOutput MonopodController::update(const Estimate& e) {
           stance_attitude_torque(a.body_angle, a.body_rate, a.velocity, gains.k3, gains.k4, gains.k5);
     }
   }
+  if (footholds_ && leg.phase != Phase::Sky) footholds_->stance(e, leg);
   out.slider_force = monopod_thrust(leg.phase, leg.slider_position, leg.slider_velocity, gains.ks,
                                     gains.thrust_offset);
   out.slider_lower_stop = spec_.slider.lower_stop;

@@ -62,6 +62,7 @@ RunOutcome run_simulation(const RobotSpec& spec, const RunRequest& request, Step
                           const std::function<std::optional<Push>()>& live_push,
                           const std::function<std::optional<std::string>()>& live_gait) {
   Simulation sim(spec, request.command, request.initial, request.gait, request.terrain);
+  if (request.plan_footholds) sim.plan_footholds();
   RunStatistics statistics(request.duration_s / 2, spec.leg_count());
   const bool tracking = tracks(spec, request);
   std::vector<Vec2> waypoints = all_waypoints(request);

@@ -7,6 +7,7 @@
 #include "hopsim/core/errors.hpp"
 #include "hopsim/io/number_format.hpp"
 #include "hopsim/model/ode_runtime.hpp"
+#include "hopsim/run/foothold_map.hpp"
 #include "hopsim/run/robot_registry.hpp"  // make_controller
 #include "hopsim/spec/gait.hpp"
 
@@ -40,6 +41,11 @@ Simulation::Simulation(const RobotSpec& spec, const MotionCommand& command, cons
       estimator_(spec_, virtual_leg_groups(spec_.gait, spec_.leg_count())),
       controller_(make_controller(spec_, command, gait)) {
   if (terrain_) check_terrain_start(*terrain_, spec_);
+}
+
+void Simulation::plan_footholds() {
+  if (!terrain_) throw InputError("--plan-footholds: give --terrain (the footholds are planned on it)");
+  controller_->plan_footholds(foothold_map(*terrain_, spec_.controller.foothold_margin));
 }
 
 bool Simulation::step(StepObserver* observer) {

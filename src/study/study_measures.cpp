@@ -47,9 +47,7 @@ StabilityLimits default_stability_limits() {
   return l;
 }
 
-double foot_reach(const RobotSpec& spec) {
-  return spec.slider.offset + spec.slider.upper_stop + spec.slider.length / 2 + spec.slider.radius;
-}
+double foot_reach(const RobotSpec& spec) { return spec.foot_reach(spec.slider.upper_stop); }
 
 StudyMeasures::StudyMeasures(const RobotSpec& spec, double window_start_s)
     : spec_(spec), window_start_(window_start_s), feet_(static_cast<size_t>(spec.leg_count())) {

@@ -50,6 +50,12 @@ TEST_F(BadInput, EveryRobotProgramRejectsBadOptions) {
     expect_rejected("--terrain ground.toml", "ground.toml: a gap lies under the robot's start", program);
     fs::remove(dir_ / "ground.toml");
   }
+  // Terrain-aware placement: only on a terrain, and only the robots that plan.
+  expect_rejected("--plan-footholds", "--plan-footholds: give --terrain", "monopod");
+  expect_rejected("--plan-footholds --terrain " + test::robot_path("terrain/gaps_30cm.toml"),
+                  "--plan-footholds: only the planar robots with one flight at a time", "quadruped");
+  expect_rejected("--dim 3 --plan-footholds --terrain " + test::robot_path("terrain/gaps_30cm.toml"),
+                  "--plan-footholds: only the planar robots", "monopod");
   expect_rejected("--gait gallop", "--gait", "quadruped");
   expect_rejected("--dim 2 --gait pace", "same as --gait trot", "quadruped");
   expect_rejected("--dim 3", "--dim", "biped");

@@ -8,12 +8,14 @@ hopsim_add_test(unit_estimate LABELS unit estimate SOURCES estimate/estimator_te
 hopsim_add_test(unit_control LABELS unit control SOURCES
   control/raibert_laws_test.cpp control/leg_state_machine_test.cpp control/virtual_leg_test.cpp
   control/monopod_controller_test.cpp control/biped_controller_test.cpp control/quadruped_controller_test.cpp
-  control/controller_test.cpp control/speed_loop_test.cpp control/command_guidance_test.cpp)
+  control/controller_test.cpp control/speed_loop_test.cpp control/command_guidance_test.cpp control/foothold_planner_test.cpp
+  control/foothold_guide_test.cpp)
 hopsim_add_test(unit_model LABELS unit model SOURCES model/ode_runtime_test.cpp model/model_bodies_test.cpp
   model/model_test.cpp)
 hopsim_add_test(unit_run LABELS unit run SOURCES run/simulation_test.cpp run/summary_test.cpp run/robot_scene_test.cpp
   run/robot_registry_test.cpp run/run_statistics_test.cpp run/telemetry_test.cpp run/run_test.cpp
-  run/command_schedule_test.cpp run/command_statistics_test.cpp run/gait_statistics_test.cpp run/push_test.cpp run/terrain_run_test.cpp)
+  run/command_schedule_test.cpp run/command_statistics_test.cpp run/gait_statistics_test.cpp run/push_test.cpp run/terrain_run_test.cpp
+  run/foothold_map_test.cpp)
 get_property(robot_programs GLOBAL PROPERTY HOPSIM_ROBOT_PROGRAMS)
 add_dependencies(unit_run ${robot_programs})  # the registry test finds each row's program
 hopsim_add_test(unit_io LABELS unit io SOURCES io/atomic_file_test.cpp io/data_paths_test.cpp io/gnuplot_test.cpp

@@ -5,7 +5,10 @@
 // the resting leg retracts and mirrors the active leg's angle.
 #pragma once
 
+#include <optional>
+
 #include "hopsim/control/controller.hpp"
+#include "hopsim/control/foothold_guide.hpp"
 #include "hopsim/control/speed_loop.hpp"
 #include "hopsim/control/leg_state_machine.hpp"
 
@@ -16,6 +19,7 @@ class BipedController final : public Controller {
   BipedController(const RobotSpec& spec, const MotionCommand& command);
   ControllerOutput update(const Estimate& estimate) override;
   void set_command(const MotionCommand& command) override { command_ = command; }
+  void plan_footholds(const FootholdMap& map) override { footholds_.emplace(map, spec_); }
   // stance_count_leg1, stance_count_leg2: stances of each leg, from the state machine.
   SummaryCounts summary_counts() const override;
 
@@ -24,6 +28,7 @@ class BipedController final : public Controller {
   MotionCommand command_;
   SpeedLoop speed_loop_;
   LegStateMachine legs_;
+  std::optional<FootholdGuide> footholds_;
 };
 
 }  // namespace hopsim

@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "hopsim/control/foothold_planner.hpp"
 #include "hopsim/spec/robot_spec.hpp"
 #include "hopsim/core/signals.hpp"
 
@@ -66,6 +67,10 @@ class Controller {
   // force next allows it (regroup). Throws InputError naming the gait when
   // this robot cannot switch to it during a run; the default has no gaits.
   virtual void request_gait(const std::string& gait);
+  // Terrain-aware placement: from the next flight on, the robot chooses its
+  // speeds so that its feet land clear of the map's forbidden spans
+  // (foothold_guide.hpp). Throws InputError when this robot cannot; the default cannot.
+  virtual void plan_footholds(const FootholdMap& map);
   // Called before each update: the groups of legs the estimator must track
   // as virtual legs from this step on, when the controller regroups them now
   // (a gait switch); nothing otherwise.

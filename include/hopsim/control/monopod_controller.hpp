@@ -3,7 +3,10 @@
 // laws about the second hip axis with roll and -v_y (SPEC section 2).
 #pragma once
 
+#include <optional>
+
 #include "hopsim/control/controller.hpp"
+#include "hopsim/control/foothold_guide.hpp"
 #include "hopsim/control/speed_loop.hpp"
 
 namespace hopsim {
@@ -13,11 +16,13 @@ class MonopodController final : public Controller {
   MonopodController(const RobotSpec& spec, const MotionCommand& command);
   ControllerOutput update(const Estimate& estimate) override;
   void set_command(const MotionCommand& command) override { command_ = command; }
+  void plan_footholds(const FootholdMap& map) override;  // 2D only
 
  private:
   const RobotSpec& spec_;
   MotionCommand command_;
   SpeedLoop speed_loop_;
+  std::optional<FootholdGuide> footholds_;
 };
 
 }  // namespace hopsim

@@ -23,6 +23,7 @@ struct RunRequest {
   InitialConditions initial;
   std::string gait;         // quadruped only; empty otherwise
   std::shared_ptr<const Terrain> terrain;  // the ground; null: the plane z = 0
+  bool plan_footholds = false;  // the robot is told the terrain (Simulation::plan_footholds)
   double duration_s = 10;   // planned; statistics cover its second half
 };
 

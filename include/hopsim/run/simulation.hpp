@@ -48,6 +48,9 @@ class Simulation {
   // The quadruped switches to this gait when its gait in force next allows
   // (Controller::request_gait; throws InputError for a gait it cannot switch to).
   void request_gait(const std::string& gait) { controller_->request_gait(gait); }
+  // The robot is told the terrain and plans its footholds on it
+  // (Controller::plan_footholds; InputError on the plane or for a robot that cannot).
+  void plan_footholds();
   // An outside force on the body's centre (N, world frame) from the next step
   // on, until changed (a push; zero: none).
   void set_push_force(const Vec3& force) { push_force_ = force; }

@@ -67,6 +67,9 @@ struct ControllerSpec {
   double turn_rate_limit_deg_s = 0;  // deg/s, also the largest turn rate a command may ask
   double path_cross_track_gain = 0;  // 1/s, velocity back toward the segment per m off it
   double path_deceleration = 0;      // m/s^2, braking before a corner and the last waypoint
+  // Terrain-aware placement (--plan-footholds; control/foothold_planner.hpp).
+  double foothold_margin = 0;        // m, a foot lands at least this far from a gap or a step's edge
+  double foothold_speed_offset = 0;  // m/s, most the planner changes one hop's speed by
 
   // The command limit in force: max_speed, or track_max_speed when tracking;
   // and its key, for messages.
@@ -139,6 +142,15 @@ struct RobotSpec {
   const ControllerSpec* controller_for_gait(const std::string& name) const;
   // kg, body, legs and sliders together.
   double total_mass() const { return body.mass + leg_count() * (leg.mass + slider.mass); }
+  // m, hip to foot tip with the slider at this position (the leg's reach).
+  double foot_reach(double slider_position) const {
+    return slider.offset + slider_position + slider.length / 2 + slider.radius;
+  }
+  // m, one leg's capsule and slider, their distances from the hip weighted
+  // by their masses over the robot's: the leg's lever on the centre of mass.
+  double leg_mass_moment(double slider_position) const {
+    return (leg.mass * leg.length / 2 + slider.mass * (slider.offset + slider_position)) / total_mass();
+  }
   // r of eq. 2.2: leg length plus the slider's maximum position.
   double placement_radius() const { return leg.length + slider.upper_stop; }
 };
