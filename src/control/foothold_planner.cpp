@@ -71,11 +71,14 @@ struct Search {
   double nominal_speed;   // m/s, this flight's: the speed nominal_offset is placed at
 
   Plan best_from(double touchdown_x, double foot_x, double speed, int depth, double weight) const {
-    Plan best{-1, 0, 0};  // none yet: every choice may be out of reach
+    Plan best{-1, 0, 0, {}};  // none yet
     for (int c = 0; c < limits.choices; ++c) {
+      // Evenly over [-max, max], the middle choice exactly 0.
       const double offset =
-          limits.choices == 1 ? 0 : -limits.max_offset + 2 * limits.max_offset * c / (limits.choices - 1);
-      if (std::abs(speed_desired + offset - speed) > limits.max_change + 1e-9) continue;
+          limits.choices == 1 ? 0 : limits.max_offset * (2 * c - (limits.choices - 1)) / (limits.choices - 1);
+      // The command itself is always a choice: the planner changes nothing
+      // where nothing is at risk, even while the robot is far from its command.
+      if (offset != 0 && std::abs(speed_desired + offset - speed) > limits.max_change + 1e-9) continue;
       const double foot = foot_x - model.k6 * offset;
       Plan plan{0, weight * offset * offset, offset, {}};
       plan.hops[0] = {foot, speed_desired + offset};
@@ -98,7 +101,6 @@ struct Search {
       }
       if (best.clear_footholds < 0 || better(plan, best)) best = plan;
     }
-    if (best.clear_footholds < 0) best = {};  // nothing within max_change: plan nothing
     return best;
   }
 };

@@ -42,11 +42,11 @@ Figures run_biped(const std::string& terrain_file, double speed, bool plan) {
 }
 
 // 0.3 m gaps every metre at 1.5 m/s, where two steps span a metre: planned,
-// 4 of 20 fall (each after a foot in a gap); blind, 11. Bands: as measured.
+// 5 of 20 fall (4 after a foot in a gap); blind, 11. Bands: as measured.
 TEST(FootholdPlanning, BipedOverGapsFallsLessThanBlind) {
   const Figures planned = run_biped("gaps_30cm.toml", 1.5, true);
   const Figures blind = run_biped("gaps_30cm.toml", 1.5, false);
-  EXPECT_LE(planned.falls, 4);
+  EXPECT_LE(planned.falls, 5);
   EXPECT_LE(planned.runs_in_gaps, 4);
   EXPECT_LT(planned.falls, blind.falls) << "what the planner is worth";
 }

@@ -55,8 +55,9 @@ struct FlightPrediction {
 
 struct FootholdPlanLimits {
   double max_offset = 0.3;  // m/s, |dv| for any one hop
-  // m/s, most a hop's speed may differ from the last one's: a larger change
-  // is not made in one stance (the robot told 1.4 m/s then 0.95 ran 1.58).
+  // m/s, most a hop's speed may differ from the last one's when the planner
+  // changes it: a larger change is not made in one stance (the 2D monopod
+  // at 1.41 m/s, told 0.95, ran 1.58). An offset of 0 is always allowed.
   double max_change = 0.25;
   int choices = 17;         // offsets tried per hop, evenly over [-max, max] (0.05 m/s apart at 0.4)
   int horizon = 4;          // footholds planned ahead, this flight's included (at most kMaxFootholdHorizon)

@@ -103,11 +103,17 @@ TEST(FootholdPlanner, ASpeedChangeBeyondTheLimitIsNotPlanned) {
   const FootholdMap map = gaps_every_metre(3, 1, 0.3, 0.06);
   FootholdPlanLimits limits;
   limits.max_change = 0.1;
-  // Flying at 1.2 m/s when 1.5 is asked: only offsets that keep the next
-  // speed within 0.1 of 1.2 are tried.
-  const FootholdPlan plan = plan_footholds(map, {2.5, 2.6, 1.2}, 1.5, biped_hop(), limits);
-  EXPECT_GE(1.5 + plan.speed_offset, 1.1 - 1e-9);
-  EXPECT_LE(1.5 + plan.speed_offset, 1.3 + 1e-9);
+  // Flying at 1.2 m/s when 1.5 is asked: besides the command itself (an
+  // offset of 0), only offsets that keep the next speed within 0.1 of 1.2.
+  int changed = 0;
+  for (double foot = 2.0; foot < 2.9; foot += 0.05) {
+    const FootholdPlan plan = plan_footholds(map, {foot - 0.1, foot, 1.2}, 1.5, biped_hop(), limits);
+    if (plan.speed_offset == 0) continue;
+    ++changed;
+    EXPECT_GE(1.5 + plan.speed_offset, 1.1 - 1e-9) << foot;
+    EXPECT_LE(1.5 + plan.speed_offset, 1.3 + 1e-9) << foot;
+  }
+  EXPECT_GT(changed, 0) << "some phases need a change, within the limit";
 }
 
 }  // namespace

@@ -94,5 +94,31 @@ TEST(TerrainRun, LeavingTheExtentIsAFall) {
   EXPECT_EQ(std::get<std::string>(*run.find("fall_reason")), "left the terrain's extent (test.toml)");
 }
 
+// Planning (--plan-footholds) leaves a run alone where no foothold is at
+// risk: with the only gap 500 m away, every flight's speed offset is 0 and
+// the run is the blind run, step for step.
+TEST(TerrainRun, PlannedFootholdsChangeNothingFarFromAnyGap) {
+  for (const char* file : {"monopod2d.toml", "biped.toml"}) {
+    const RobotSpec spec = shipped_robot(file, {{"controller.track", "true"}});
+    RunRequest request;
+    request.command = forward(1.0);
+    request.duration_s = 8;
+    request.terrain = terrain_of("[[gap]]\nfrom_x_m = 500\nto_x_m = 500.3\n", 2);
+    const Summary blind = run_simulation(spec, request).summary;
+    request.plan_footholds = true;
+    const Summary planned = run_simulation(spec, request).summary;
+    EXPECT_EQ(planned.number("x_end_m"), blind.number("x_end_m")) << file;
+    EXPECT_EQ(planned.number("apex_median_m"), blind.number("apex_median_m")) << file;
+    EXPECT_EQ(planned.number("touchdowns"), blind.number("touchdowns")) << file;
+  }
+}
+
+TEST(TerrainRun, PlanningFootholdsNeedsATerrainAndAPlanarHopper) {
+  Simulation plane(shipped_robot("monopod2d.toml"), forward(0.5));
+  EXPECT_THROW(plane.plan_footholds(), InputError);
+  Simulation quadruped(shipped_robot("quadruped2d.toml"), forward(0.5), {}, "trot", terrain_of("", 2));
+  EXPECT_THROW(quadruped.plan_footholds(), InputError);
+}
+
 }  // namespace
 }  // namespace hopsim
