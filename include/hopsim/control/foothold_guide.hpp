@@ -1,7 +1,7 @@
-// A run's terrain-aware placement (issue 14 item 5): when a flight starts it
-// predicts where the landing leg's foot comes down and asks the foothold
-// planner for the speed offset of this hop; the offset holds until the foot
-// lands. The monopod and the biped controllers add it to the velocity their
+// A run's terrain-aware placement (issue 14 item 5): at the top of each
+// flight it predicts where the landing leg's foot comes down and asks the
+// foothold planner for the speed offset of this hop; the offset holds until
+// the foot lands. The monopod and the biped controllers add it to the velocity their
 // flight placement aims at.
 #pragma once
 
@@ -47,9 +47,9 @@ class FootholdGuide {
  public:
   FootholdGuide(FootholdMap map, const RobotSpec& spec);
 
-  // Each step while the landing leg flies (planar: along x). The offset
-  // (m/s) to add to inputs.placement_velocity: chosen at the flight's first
-  // step, then held.
+  // Each step while the landing leg (an index into e.legs) flies. The offset
+  // (m/s, along x) to add to inputs.placement_velocity: 0 while the body
+  // rises, chosen at the flight's top, then held.
   double flight_offset(const Estimate& e, const PlacementInputs& inputs, int landing_leg);
   // Each step with the landing leg on the ground: the next flight plans
   // afresh. At the first, where the foot came down teaches the guide its
