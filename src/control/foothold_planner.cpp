@@ -59,9 +59,9 @@ bool better(const Plan& a, const Plan& b) {
   return std::abs(a.first_offset) < std::abs(b.first_offset);  // ties: the gentler
 }
 
-// Hop `depth` of the horizon: the body lands at touchdown_x moving at speed,
-// its foot at foot_x when the offset is 0. Fills `best` with the best
-// continuation from here (its first_offset is the caller's).
+// Hop `depth` of the horizon: the centre of mass is at touchdown_x moving at
+// speed when the foot lands, at foot_x with no offset. best_from returns the
+// best continuation from here (its first_offset this hop's).
 struct Search {
   const FootholdMap& map;
   double speed_desired;
@@ -87,7 +87,7 @@ struct Search {
         const double shortfall = std::max(0.0, limits.comfort - map.clearance(foot));
         plan.cost += kComfortWeight * shortfall * shortfall;
         if (depth + 1 < limits.horizon) {
-          // The stance carries the body from this touchdown at about the mean
+          // The stance carries the centre of mass from this touchdown at about the mean
           // of the speeds before and after it; then the flight, at the new one.
           const double next_speed = speed_desired + offset;
           const double liftoff_x = touchdown_x + model.stance_time * (speed + next_speed) / 2;
@@ -113,8 +113,8 @@ FootholdPlan plan_footholds(const FootholdMap& map, const FlightPrediction& flig
   if (map.forbidden.empty() || limits.choices < 1 || limits.horizon < 1) return result;
   FootholdPlanLimits bounded = limits;
   bounded.horizon = std::min(limits.horizon, kMaxFootholdHorizon);
-  const Search search{map, speed_desired, model, bounded, flight.foot_x - flight.touchdown_body_x, flight.speed};
-  const Plan best = search.best_from(flight.touchdown_body_x, flight.foot_x, flight.speed, 0, 1);
+  const Search search{map, speed_desired, model, bounded, flight.foot_x - flight.touchdown_x, flight.speed};
+  const Plan best = search.best_from(flight.touchdown_x, flight.foot_x, flight.speed, 0, 1);
   result.speed_offset = best.first_offset;
   result.clear_footholds = best.clear_footholds;
   result.hops.assign(best.hops.begin(), best.hops.begin() + bounded.horizon);

@@ -38,19 +38,19 @@ std::vector<ForbiddenSpan> widened_spans(std::vector<ForbiddenSpan> spans, doubl
 // later one is predicted at the nominal offset for its speed.
 struct HopModel {
   double stance_time = 0;       // s, the last stance's
-  double flight_time = 0;       // s, the last flight's (or this one's, predicted)
+  double flight_time = 0;       // s, this flight's, liftoff to its predicted touchdown
   double k6 = 0;                // s, eq. 2.1's speed gain
   double offset_per_speed = 0;  // s, d(foot offset)/d(speed) of the placement law: its Tg/2 + k6
-  // m, added to each later flight's travel v Tf: the body's own motion as the
-  // leg swings (learnt from touchdowns, FootholdGuide).
+  // m, added to each later hop's travel: how far the step-ahead predictions
+  // have missed on average (learnt from touchdowns, FootholdGuide).
   double flight_shift = 0;
 };
 
-// The flight under way, as predicted when it starts.
+// The flight under way, as predicted at its top.
 struct FlightPrediction {
-  double touchdown_body_x = 0;  // m, the body's x when the foot lands
-  double foot_x = 0;            // m, where the foot lands with no offset
-  double speed = 0;             // m/s, forward, constant in flight
+  double touchdown_x = 0;  // m, the centre of mass's x when the foot lands
+  double foot_x = 0;       // m, where the foot lands with no offset
+  double speed = 0;        // m/s, the centre of mass's, forward: constant in flight
 };
 
 struct FootholdPlanLimits {
