@@ -7,6 +7,7 @@
 #include <string>
 
 #include "hopsim/core/errors.hpp"
+#include "hopsim/control/pronk_laws.hpp"
 #include "hopsim/control/raibert_laws.hpp"
 #include "hopsim/control/virtual_leg.hpp"
 
@@ -37,18 +38,19 @@ void QuadrupedController::check_gait(const Gait& gait) const {
   } catch (const InputError& e) {
     throw InputError(spec_.source + ": " + e.what());
   }
-  // The leg-state machine (thesis 4.1) alternates exactly two virtual legs:
-  // a gait of one group (a pronk) or of more than two needs another machine.
-  if (gait.groups.size() != 2)
+  // The leg-state machine (thesis 4.1) alternates exactly two virtual legs;
+  // one group (the pronk) stands and flies as one. More than two groups (a
+  // walk) need a machine that sequences them.
+  if (gait.groups.size() > 2)
     throw InputError(spec_.source + ": gait \"" + gait.name + "\": " + std::to_string(gait.groups.size()) +
-                     " groups of legs; the quadruped controller alternates exactly two");
+                     " groups of legs; the quadruped controller runs one group or alternates two");
 }
 
 void QuadrupedController::set_virtual_legs(int first) {
   for (size_t k = 0; k < virtual_legs_.size(); ++k) {
     VirtualLeg& v = virtual_legs_[k];
     v = VirtualLeg{};
-    v.group = k == 0 ? first : 1 - first;
+    v.group = gait_.groups.size() == 1 ? 0 : k == 0 ? first : 1 - first;
     v.legs = gait_.groups[v.group];
     for (size_t i = 0; i < v.size(); ++i) v.hips[i] = spec_.hips.at(v.legs[i]);
     const std::span<const Vec2> hips(v.hips.data(), v.size());
@@ -69,19 +71,34 @@ void QuadrupedController::request_gait(const std::string& name) {
 }
 
 std::optional<std::vector<std::vector<int>>> QuadrupedController::regroup(const Estimate& e) {
-  if (requested_gait_.empty() || !machine_.active_in_stance()) return std::nullopt;
-  for (int k = 0; k < 2; ++k)
-    if (e.virtual_legs[virtual_legs_[k].group].phase != Phase::Sky) return std::nullopt;
+  if (requested_gait_.empty()) return std::nullopt;
+  if (gait_.groups.size() == 1) {
+    if (!standing_together_ || e.virtual_legs[0].phase != Phase::Sky) return std::nullopt;
+  } else {
+    if (!machine_.active_in_stance()) return std::nullopt;
+    for (int k = 0; k < 2; ++k)
+      if (e.virtual_legs[virtual_legs_[k].group].phase != Phase::Sky) return std::nullopt;
+  }
   // The standing group has just lifted off: every foot is in the air.
   const Gait& requested = gait_named(requested_gait_);
+  const Gait* next = &requested;
+  std::string then;
+  int then_stances = 0;
   if (!gait_.leave_through.empty() && requested.name != gait_.leave_through) {
     // Through the gait this one leaves through, then on (see Gait::leave_through).
-    then_gait_ = requested.name;
-    then_after_stances_ = gait_.leave_through_stances;
-    gait_ = gait_named(gait_.leave_through);
-  } else {
-    gait_ = requested;
+    next = &gait_named(gait_.leave_through);
+    then = requested.name;
+    then_stances = gait_.leave_through_stances;
+  } else if (!requested.enter_through.empty() && gait_.name != requested.enter_through) {
+    // Through the gait the requested one is entered through (Gait::enter_through).
+    next = &gait_named(requested.enter_through);
+    then = requested.name;
+    then_stances = requested.enter_through_stances;
   }
+  if (next->groups.size() == 1 && !can_fly_into(e, *next)) return std::nullopt;
+  gait_ = *next;
+  then_gait_ = then;
+  then_after_stances_ = then_stances;
   requested_gait_.clear();
   gait_number_ = gait_index(gait_.name);
   gains_ = *spec_.controller_for_gait(gait_.name);
@@ -92,6 +109,9 @@ std::optional<std::vector<std::vector<int>>> QuadrupedController::regroup(const 
   // sinks. Measured (20 runs each, 3D, tracking at 1.0 m/s): trot -> bound
   // falls 0/20 so and 3/20 with the sinking group first.
   set_virtual_legs(0);
+  standing_together_ = false;
+  touchdown_height_.reset();
+  if (gait_.groups.size() == 1) return gait_.groups;
   const auto rise_rate = [&](const VirtualLeg& v) {
     return v.centre.y() * e.angle_rates.x() - v.centre.x() * e.angle_rates.y();
   };
@@ -100,11 +120,21 @@ std::optional<std::vector<std::vector<int>>> QuadrupedController::regroup(const 
   return gait_.groups;
 }
 
+bool QuadrupedController::can_fly_into(const Estimate& e, const Gait& gait) const {
+  // Every foot lands at once after the switch: only from a liftoff that
+  // flies high enough for the legs to level, and no faster than the new
+  // gait's limit allows (a disturbed trot can leave a stance at twice it).
+  const ControllerSpec& next = *spec_.controller_for_gait(gait.name);
+  return e.velocity.z() >= next.pronk_entry_rise &&
+         e.velocity.head<2>().norm() <= next.speed_limit(gains_.track) + next.pronk_entry_speed_margin;
+}
+
 ControllerOutput QuadrupedController::update(const Estimate& e) {
   if (e.virtual_leg_count != static_cast<int>(gait_.groups.size()))
     throw std::invalid_argument("quadruped controller: the estimate tracks " + std::to_string(e.virtual_leg_count) +
                                 " virtual legs, gait \"" + gait_.name + "\" has " +
                                 std::to_string(gait_.groups.size()) + " groups");
+  if (gait_.groups.size() == 1) return update_together(e);
   if (machine_.update(e.virtual_legs[virtual_legs_[0].group].phase, e.virtual_legs[virtual_legs_[1].group].phase) &&
       machine_.active_in_stance() && !then_gait_.empty() && --then_after_stances_ <= 0 && requested_gait_.empty()) {
     requested_gait_ = then_gait_;
@@ -116,6 +146,16 @@ ControllerOutput QuadrupedController::update(const Estimate& e) {
   ControllerOutput output;
   output.trace.leg_state = machine_.state_number();
   output.trace.gait = gait_number_;
+  const Frame f = frame(e, output);
+  if (machine_.active_in_stance())
+    stand(e, f, active, output);
+  else
+    fly(e, f, active, output);
+  rest(e, active, resting, output);
+  return output;
+}
+
+QuadrupedController::Frame QuadrupedController::frame(const Estimate& e, ControllerOutput& output) {
   const VelocityTargets targets = speed_loop_.update(command_, e);
   SpeedLoop::trace(targets, output.trace);
   // Laws run in the heading frame: the feet go where the body faces.
@@ -126,22 +166,16 @@ ControllerOutput QuadrupedController::update(const Estimate& e) {
   f.max_angle = spec_.leg.angle_limit_deg * std::numbers::pi / 180;
   f.heading_desired = targets.frame.heading;
   f.turn_rate_desired = targets.frame.turn_rate;
-  if (machine_.active_in_stance())
-    stand(e, f, active, output);
-  else
-    fly(e, f, active, output);
-  rest(e, active, resting, output);
-  return output;
+  return f;
 }
 
-void QuadrupedController::fly(const Estimate& e, const Frame& f, const VirtualLeg& group,
-                              ControllerOutput& out) const {
-  const ControllerSpec& gains = gains_;
+AxisPair QuadrupedController::placement_targets(const Estimate& e, const Frame& f, const VirtualLeg& group,
+                                                ControllerOutput& out) const {
   const double r = spec_.placement_radius();
   // Eq. 5.9/5.10 with the group's own last stance time (SPEC 5 change (b)).
   const double tg = e.virtual_legs[group.group].ground_time;
-  const Vec2 p = {foot_placement(tg, f.velocity.x(), f.velocity_desired.x(), gains.k6),
-                  axis_count_ == 2 ? foot_placement(tg, f.velocity.y(), f.velocity_desired.y(), gains.k6) : 0.0};
+  const Vec2 p = {foot_placement(tg, f.velocity.x(), f.velocity_desired.x(), gains_.k6),
+                  axis_count_ == 2 ? foot_placement(tg, f.velocity.y(), f.velocity_desired.y(), gains_.k6) : 0.0};
   // Each foot's offset from its own hip: the same for every leg, so the
   // virtual foot (their mean) lands p from the virtual hip, or from the body
   // centre when the gait centres its feet.
@@ -152,6 +186,13 @@ void QuadrupedController::fly(const Estimate& e, const Frame& f, const VirtualLe
                        ? hip_target_for_world_angle(world_leg_angle_about_x(q.y(), r), e.angles.roll, f.max_angle)
                        : 0.0;
   out.trace.foot_placement = rotate_about_z(p, spec_.dim == 3 ? e.angles.yaw : 0.0);
+  return target;
+}
+
+void QuadrupedController::fly(const Estimate& e, const Frame& f, const VirtualLeg& group,
+                              ControllerOutput& out) const {
+  const ControllerSpec& gains = gains_;
+  const AxisPair target = placement_targets(e, f, group, out);
   for (int leg : group.legs) {
     const LegEstimate& in = e.legs[leg];
     LegCommand& c = out.command.legs[leg];
@@ -233,6 +274,114 @@ void QuadrupedController::stand(const Estimate& e, const Frame& f, const Virtual
   }
 }
 
+ControllerOutput QuadrupedController::update_together(const Estimate& e) {
+  const VirtualLeg& group = virtual_legs_[0];
+  // No leg-state machine: the one group stands while any of its feet does.
+  const bool standing = e.virtual_legs[group.group].phase == Phase::Ground;
+  if (standing && !standing_together_) {
+    ++stances_together_;
+    touchdown_legs_angle_ = legs_world_angle(e, group);
+    touchdown_height_ = e.position.z();
+  }
+  standing_together_ = standing;
+  ControllerOutput output;
+  output.trace.leg_state = static_cast<int>(standing ? LegStateMachine::State::FirstStance
+                                                     : LegStateMachine::State::FirstPreparing);
+  output.trace.gait = gait_number_;
+  const Frame f = frame(e, output);
+  if (standing)
+    stand_together(e, f, group, output);
+  else
+    fly_together(e, f, group, output);
+  return output;
+}
+
+void QuadrupedController::fly_together(const Estimate& e, const Frame& f, const VirtualLeg& group,
+                                       ControllerOutput& out) const {
+  const ControllerSpec& gains = gains_;
+  const AxisPair target = placement_targets(e, f, group, out);
+  const AxisPair body_rate = {e.angle_rates.y(), e.angle_rates.x()};
+  const double roll = axis_count_ == 2 ? e.angles.roll : 0.0;
+  // Levelled for the tilt the body will have when it lands (it turns at its
+  // rate until then; the last touchdown's height stands for the ground's).
+  const double lead = touchdown_height_ ? time_to_touchdown(e.position.z() - *touchdown_height_, e.velocity.z(),
+                                                            -spec_.world.gravity)
+                                        : 0.0;
+  const double roll_rate = axis_count_ == 2 ? e.angle_rates.x() : 0.0;
+  const std::array<double, kMaxLegs> landing =
+      level_landing_lengths({group.hips.data(), group.size()}, e.angles.pitch + lead * e.angle_rates.y(),
+                            roll + lead * roll_rate, spec_.slider.upper_stop, spec_.slider.lower_stop);
+  for (size_t i = 0; i < group.size(); ++i) {
+    const int leg = group.legs[i];
+    const LegEstimate& in = e.legs[leg];
+    LegCommand& c = out.command.legs[leg];
+    LegTrace& t = out.trace.legs[leg];
+    // The target follows the body's tilt to hold the leg's world angle; its
+    // rate does too, or the legs lag a body turning in flight by k2/k1 of its rate.
+    for (int axis = 0; axis < axis_count_; ++axis) {
+      t.hip_angle_desired[axis] = target[axis];
+      c.hip_torque[axis] = leg_servo_torque(in.hip_angle[axis], target[axis], in.hip_rate[axis] + body_rate[axis],
+                                            gains.k1, gains.k2);
+    }
+    c.slider_lower_stop = spec_.slider.lower_stop;
+    // Rising: retracted, the feet clear of the ground. Falling: each slider
+    // servoed (eq. 2.3's law, on the slider) to the length that lands every foot at once.
+    c.slider_force = e.velocity.z() >= 0
+                         ? gains.retraction_force
+                         : std::clamp(leg_servo_torque(in.slider_position, landing[i], in.slider_velocity,
+                                                       gains.pronk_landing_kp, gains.pronk_landing_kd),
+                                      -gains.flight_force_limit, gains.flight_force_limit);
+  }
+}
+
+void QuadrupedController::stand_together(const Estimate& e, const Frame& f, const VirtualLeg& group,
+                                         ControllerOutput& out) const {
+  const ControllerSpec& gains = gains_;
+  const size_t n = group.size();
+  const AxisPair legs_angle = legs_world_angle(e, group);
+  AxisPair legs_rate{};
+  for (int axis = 0; axis < axis_count_; ++axis) {
+    legs_rate[axis] = axis == kAxisY ? e.angle_rates.y() : e.angle_rates.x();
+    for (int leg : group.legs) legs_rate[axis] += e.legs[leg].hip_rate[axis] / static_cast<double>(n);
+  }
+  // The legs' swing since touchdown (world frame), per hip axis.
+  const auto tilt_about = [&](int axis, double body_angle, double body_rate) {
+    return tilt_servo_moment(body_angle, body_rate, legs_angle[axis] - touchdown_legs_angle_[axis], legs_rate[axis],
+                             gains.pronk_tilt_kp, gains.pronk_tilt_kd, gains.pronk_leg_weight);
+  };
+  const double moment_y = tilt_about(kAxisY, e.angles.pitch, e.angle_rates.y());
+  const double moment_x = axis_count_ == 2 ? tilt_about(kAxisX, e.angles.roll, e.angle_rates.x()) : 0.0;
+  const std::array<double, kMaxLegs> tilt = tilt_thrusts({group.hips.data(), n}, moment_y, moment_x);
+  // The hips: no attitude torque (the parallelogram would turn it into a
+  // push along the ground); in 3D the yaw servo's couple of the feet.
+  std::array<AxisPair, kMaxLegs> couple{};
+  if (axis_count_ == 2) {
+    const double moment = yaw_servo_moment(e.angles.yaw - f.heading_desired, e.angle_rates.z() - f.turn_rate_desired,
+                                           gains.yaw_kp, gains.yaw_kd);
+    couple = yaw_couple_hip_torques(moment, {group.hip_offsets.data(), n}, spec_.placement_radius());
+  }
+  for (size_t i = 0; i < n; ++i) {
+    const int leg = group.legs[i];
+    const LegEstimate& in = e.legs[leg];
+    LegCommand& c = out.command.legs[leg];
+    out.trace.legs[leg].hip_angle_desired = in.hip_angle;
+    c.hip_torque = couple[i];
+    // No resting group to keep clear of the ground: the whole stroke.
+    c.slider_lower_stop = spec_.slider.lower_stop;
+    c.slider_force = pronk_stance_slider_force(in.slider_position, in.slider_velocity, gains.pronk_stiffness,
+                                               spec_.slider.upper_stop, gains.pronk_thrust) +
+                     tilt[i];
+  }
+}
+
+AxisPair QuadrupedController::legs_world_angle(const Estimate& e, const VirtualLeg& group) const {
+  const AxisPair hips = mean_hip_angle(e, group.legs);
+  AxisPair world{};
+  world[kAxisY] = e.angles.pitch + hips[kAxisY];
+  if (axis_count_ == 2) world[kAxisX] = e.angles.roll + hips[kAxisX];
+  return world;
+}
+
 void QuadrupedController::rest(const Estimate& e, const VirtualLeg& active, const VirtualLeg& resting,
                                ControllerOutput& out) const {
   const ControllerSpec& gains = gains_;
@@ -271,9 +420,11 @@ void QuadrupedController::servo_leg(const LegEstimate& in, const AxisPair& targe
 }
 
 SummaryCounts QuadrupedController::summary_counts() const {
-  // Per group of the gait (the machine's legs are the groups in stance order).
   std::array<long, 2> stances{};
-  for (int k = 0; k < 2; ++k) stances[virtual_legs_[k].group] = machine_.stance_count(k);
+  // The machine's legs are the groups in stance order; a one-group gait's stances count as group 0's.
+  for (int k = 0; k < 2; ++k)
+    stances[gait_.groups.size() == 2 ? virtual_legs_[k].group : k] += machine_.stance_count(k);
+  stances[0] += stances_together_;
   return {{"stance_count_pair1", stances[0]}, {"stance_count_pair2", stances[1]}};
 }
 

@@ -46,6 +46,7 @@ namespace {
 // switches to the bound pass through this many stances of trot, whose
 // diagonal pairs damp the rocking (within 4 stances).
 constexpr int kPaceLeaveThroughTrot = 12;
+constexpr int kPronkEnterThroughTrot = 8;
 }  // namespace
 
 const std::vector<Gait>& gaits() {
@@ -58,6 +59,10 @@ const std::vector<Gait>& gaits() {
       {"trot", {{0, 3}, {1, 2}}, {0, 1}, Gait::RockingAxis::Diagonal, false, false},
       {"pace", {{0, 1}, {2, 3}}, {0, 1}, Gait::RockingAxis::Roll, true, true, "trot", kPaceLeaveThroughTrot},
       {"bound", {{0, 2}, {1, 3}}, {0, 1}, Gait::RockingAxis::Pitch, true, false},
+      // Every leg as one virtual leg: no rocking, and the group's centre is
+      // the body's. Entered through a trot, whose diagonal pairs damp the
+      // bound's pitching before every foot lands at once.
+      {"pronk", {{0, 1, 2, 3}}, {0}, Gait::RockingAxis::None, false, false, "", 0, "trot", kPronkEnterThroughTrot},
   };
   return table;
 }

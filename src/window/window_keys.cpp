@@ -31,6 +31,7 @@ WindowAction action_for_key(char key, bool ctrl) {
     case '1': return WindowAction::ChooseGait1;
     case '2': return WindowAction::ChooseGait2;
     case '3': return WindowAction::ChooseGait3;
+    case '4': return WindowAction::ChooseGait4;
     default: return WindowAction::None;
   }
 }
@@ -40,6 +41,7 @@ int gait_key_index(WindowAction action) {
     case WindowAction::ChooseGait1: return 0;
     case WindowAction::ChooseGait2: return 1;
     case WindowAction::ChooseGait3: return 2;
+    case WindowAction::ChooseGait4: return 3;
     default: return -1;
   }
 }
@@ -71,7 +73,7 @@ std::vector<std::string> window_help_lines() {
       "left / right   heading +-15 deg (3D)",
       "t              tracking mode on / off",
       "p              push the body to its left (2D: forward)",
-      "1 / 2 / 3      quadruped: trot / pace / bound (at the next liftoff)",
+      "1 2 3 4        quadruped: trot / pace / bound / pronk (next liftoff)",
       "i              status lines;  h  this help",
   };
 }

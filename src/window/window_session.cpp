@@ -162,7 +162,8 @@ void WindowSession::act(WindowAction action, const Scene& scene) {
     }
     case WindowAction::ChooseGait1:
     case WindowAction::ChooseGait2:
-    case WindowAction::ChooseGait3: {
+    case WindowAction::ChooseGait3:
+    case WindowAction::ChooseGait4: {
       view_changed_ = false;
       const std::string& gait = gaits().at(static_cast<size_t>(gait_key_index(action))).name;
       const auto& allowed = options_.switchable_gaits;

@@ -533,11 +533,33 @@ TEST_F(WindowCli, AGaitKeyBringsTheSpeedKeysToTheNewGaitsLimit) {
   EXPECT_EQ(wait_exit(), 0) << slurp(dir_ / "err.txt");
 }
 
+TEST_F(WindowCli, KeyFourSwitchesToThePronkAtItsLimit) {
+  start_xvfb(320, 240);
+  // Tracking at 1.2 m/s: the pronk's tracking limit is 1.3 (robots/quadruped3d.toml), so nothing is lowered;
+  // in thesis mode its limit is the file's 1.2 as well.
+  start_program({"--window", "--size", "320x240", "--duration", "600", "--track", "--speed", "1.2", "--csv", "window.csv"},
+                "quadruped");
+  std::this_thread::sleep_for(500ms);  // a few hops of trot first
+  key("4");
+  EXPECT_EQ(wait_for_line("gait ", " at the next liftoff"), "pronk");
+  key("Up");
+  EXPECT_EQ(wait_for_line("speed command ", " m/s"), "1.3");
+  key("Up");
+  EXPECT_EQ(wait_for_line("speed command ", " m/s", 1), "1.3") << "the pronk's limit holds";
+  std::this_thread::sleep_for(1500ms);
+  key("ctrl+x");
+  ASSERT_EQ(wait_exit(), 0) << slurp(dir_ / "err.txt");
+  const std::vector<double> gait = column_of(slurp(dir_ / "window.csv"), "gait");
+  ASSERT_FALSE(gait.empty());
+  EXPECT_EQ(gait.front(), 0) << "trot";
+  EXPECT_EQ(gait.back(), 3) << "pronk";
+}
+
 TEST_F(WindowCli, AGaitKeySaysWhatTheRobotCannotSwitchTo) {
   start_xvfb(320, 240);
   start_program({"--window", "--size", "320x240", "--duration", "600", "--dim", "2"}, "quadruped");
   key("2");
-  EXPECT_EQ(wait_for_line("gait pace: this robot does not switch to it (", ")"), "it switches to trot, bound");
+  EXPECT_EQ(wait_for_line("gait pace: this robot does not switch to it (", ")"), "it switches to trot, bound, pronk");
   key("ctrl+x");
   EXPECT_EQ(wait_exit(), 0) << slurp(dir_ / "err.txt");
 }

@@ -89,7 +89,8 @@ INSTANTIATE_TEST_SUITE_P(EveryRobotAndGait, Soak,
                          testing::Values(SoakCase{"monopod2d.toml", ""}, SoakCase{"monopod3d.toml", ""},
                                          SoakCase{"biped.toml", ""}, SoakCase{"quadruped3d.toml", "trot"},
                                          SoakCase{"quadruped3d.toml", "pace"}, SoakCase{"quadruped3d.toml", "bound"},
-                                         SoakCase{"quadruped2d.toml", "trot"}, SoakCase{"quadruped2d.toml", "bound"}),
+                                         SoakCase{"quadruped3d.toml", "pronk"}, SoakCase{"quadruped2d.toml", "trot"},
+                                         SoakCase{"quadruped2d.toml", "bound"}, SoakCase{"quadruped2d.toml", "pronk"}),
                          [](const auto& info) {
                            std::string name = info.param.robot_file;
                            name = name.substr(0, name.find('.')) + "_" + info.param.gait;

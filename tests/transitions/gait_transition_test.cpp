@@ -1,5 +1,6 @@
-// Gait switches on the fly (issue 13 item 2): each ordered transition among
-// trot, pace and bound in 3D, and trot <-> bound in 2D, in thesis mode and
+// Gait switches on the fly (issue 13 items 2 and 3): each ordered transition
+// among trot, pace and bound in 3D, and trot <-> bound in 2D, and into and
+// out of the pronk from each of them, in thesis mode and
 // in tracking mode at 1.0 m/s; 20 perturbed runs each, the switch at 10 s
 // plus a seeded phase of up to 1 s (about three hops), 30 s after it.
 // Measured with these runs (README, Gait transitions): see each test.
@@ -77,10 +78,11 @@ TransitionFigures run_transitions(const std::string& file, const std::string& fr
     RunRequest request = seeded_request(spec, switch_time(seed) + kAfterSwitch, from, tracking, seed);
     request.schedule = {gait_switch(switch_time(seed), to)};
     const Summary s = run_simulation(spec, request).summary;
-    if (s.number("fell") > 0) {
+    const bool fell = s.number("fell") > 0, stopped = !fell && stalled(s, request);
+    if (fell) {
       ++figures.falls;
       add_seed(figures.fallen, seed);
-    } else if (stalled(s, request)) {
+    } else if (stopped) {
       ++figures.stalls;
       add_seed(figures.stalled, seed);
     }
@@ -94,7 +96,8 @@ TransitionFigures run_transitions(const std::string& file, const std::string& fr
       ++figures.never_established;
     else
       figures.established_max_s = std::max(figures.established_max_s, established);
-    if (!(s.number("fell") > 0)) {
+    // A run that stalled on the way (in the trot a switch passes through) may never get there.
+    if (!fell && !stopped) {
       const SummaryValue* end = s.find("gait_end");
       EXPECT_TRUE(end && std::get<std::string>(*end) == to) << "seed " << seed;
     }
@@ -165,6 +168,35 @@ TEST(GaitTransition, PlanarTrotToBound) {
 TEST(GaitTransition, PlanarBoundToTrot) {
   expect_transitions("quadruped2d.toml", "bound", "trot", false, 0, 1, 3.8, 2);
   expect_transitions("quadruped2d.toml", "bound", "trot", true, 0, 0, 3.8);
+}
+
+// Into and out of the pronk (issue 13 item 3). Out of it every new grouping
+// holds within 0.36 s (2D tracking trot: 0.98 s) and no run falls. Into it
+// from the trot the pronk holds from its first stance (0.28 s); from the
+// pace and the bound it is reached through a trot (Gait::enter_through and
+// the pace's leave_through) and holds within 1.2 s of that. What fails is
+// that trot, as in BoundToTrot and PlanarBoundToTrot above (the same
+// seeds): 1 fall in 3D tracking (seed 6, never established) and 2 stalls
+// in 2D thesis mode (seeds 4 and 20; one never reaches the pronk).
+TEST(GaitTransition, IntoThePronk) {
+  for (const bool tracking : {false, true}) {
+    expect_transitions("quadruped3d.toml", "trot", "pronk", tracking, 0, 0, 0);
+    expect_transitions("quadruped3d.toml", "pace", "pronk", tracking, 0, 0, 1.2);
+    expect_transitions("quadruped2d.toml", "trot", "pronk", tracking, 0, 0, 0);
+  }
+  expect_transitions("quadruped3d.toml", "bound", "pronk", false, 0, 0, 0.7);
+  expect_transitions("quadruped3d.toml", "bound", "pronk", true, 1, 1, 0.3);
+  expect_transitions("quadruped2d.toml", "bound", "pronk", false, 0, 1, 0.6, 2);
+  expect_transitions("quadruped2d.toml", "bound", "pronk", true, 0, 0, 0.7);
+}
+TEST(GaitTransition, OutOfThePronk) {
+  for (const bool tracking : {false, true}) {
+    expect_transitions("quadruped3d.toml", "pronk", "trot", tracking, 0, 0, 0);
+    expect_transitions("quadruped3d.toml", "pronk", "pace", tracking, 0, 0, 0);
+    expect_transitions("quadruped3d.toml", "pronk", "bound", tracking, 0, 0, 0);
+    expect_transitions("quadruped2d.toml", "pronk", "trot", tracking, 0, 0, 0);
+    expect_transitions("quadruped2d.toml", "pronk", "bound", tracking, 0, 0, 0);
+  }
 }
 
 // Chains (issue 13 item 2): trot -> pace -> bound -> trot within one

@@ -6,10 +6,13 @@
 // group's own stance time, the full attitude torque on every standing leg,
 // and a stance yaw servo realised as a pure couple of the standing feet (with
 // a feed-forward cancelling the yaw the attitude forces of an off-centre
-// group make). The resting group retracts and mirrors it.
+// group make). The resting group retracts and mirrors it. A gait of one
+// group (the pronk) has no machine and no resting group: its legs fly and
+// stand together by control/pronk_laws.hpp.
 #pragma once
 
 #include <array>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -23,7 +26,7 @@ namespace hopsim {
 class QuadrupedController final : public Controller {
  public:
   // Throws InputError for a gait that does not group the robot's legs
-  // (validate_gait), that has other than two groups (the leg-state machine
+  // (validate_gait), that has more than two groups (the leg-state machine
   // alternates two virtual legs), or that the robot's geometry cannot tell
   // apart (pace in 2D, where every hip lies on one line: it is a trot).
   QuadrupedController(const RobotSpec& spec, const MotionCommand& command, const Gait& gait);
@@ -32,7 +35,9 @@ class QuadrupedController final : public Controller {
   ControllerOutput update(const Estimate& estimate) override;
   void set_command(const MotionCommand& command) override { command_ = command; }
   // Gait switches (issue 13): the new grouping takes over at the next
-  // liftoff of a group, when every foot is in the air; the new group whose
+  // liftoff of a group, when every foot is in the air (into the pronk: at
+  // the first liftoff rising at controller.pronk_entry_rise and no faster
+  // than its limit plus pronk_entry_speed_margin); the new group whose
   // hips the body's rotation lifts fastest lands first, and the new
   // gait's controller values apply from then on. Throws InputError for a
   // gait the spec lists no controller values for (gait_controllers) or the
@@ -59,12 +64,24 @@ class QuadrupedController final : public Controller {
     double max_angle = 0;                 // rad, hip stops
     double heading_desired = 0, turn_rate_desired = 0;  // rad, rad/s: the command's frame, which the body turns to
   };
+  // Whether a switch into a gait of one group may happen at this liftoff.
+  bool can_fly_into(const Estimate& e, const Gait& gait) const;
   // The gait's checks (as the constructor's) and its virtual legs, `first` standing first.
   void check_gait(const Gait& gait) const;
   void set_virtual_legs(int first);
+  // The speed loop's step (traced) and the frame of this step's laws.
+  Frame frame(const Estimate& e, ControllerOutput& output);
+  // The flight hip targets that place the group's feet (eq. 5.9-5.12); the placement goes to the trace.
+  AxisPair placement_targets(const Estimate& e, const Frame& f, const VirtualLeg& group, ControllerOutput& out) const;
   void fly(const Estimate& e, const Frame& f, const VirtualLeg& group, ControllerOutput& out) const;
   void stand(const Estimate& e, const Frame& f, const VirtualLeg& group, ControllerOutput& out) const;
   void rest(const Estimate& e, const VirtualLeg& active, const VirtualLeg& resting, ControllerOutput& out) const;
+  // A gait of one group: its step, flight and stance.
+  ControllerOutput update_together(const Estimate& e);
+  void fly_together(const Estimate& e, const Frame& f, const VirtualLeg& group, ControllerOutput& out) const;
+  void stand_together(const Estimate& e, const Frame& f, const VirtualLeg& group, ControllerOutput& out) const;
+  // The group's legs' mean angle in the world (body angle plus hip angle), per hip axis.
+  AxisPair legs_world_angle(const Estimate& e, const VirtualLeg& group) const;
   // The flight servo (eq. 2.3) of one leg to hip angles, on each hip axis; the targets go to the trace.
   void servo_leg(const LegEstimate& in, const AxisPair& target, LegCommand& out, LegTrace& trace) const;
   // The mean hip angles (per hip axis) of the given legs.
@@ -81,8 +98,15 @@ class QuadrupedController final : public Controller {
   int then_after_stances_ = 0;  // stances of it before then
   int axis_count_;  // 1 in 2D (about y only), 2 in 3D
   LegStateMachine machine_;
+  // A gait of one group: standing last step, its stances, and its legs'
+  // world angle at this stance's touchdown (the tilt servo's swing is from it).
+  bool standing_together_ = false;
+  long stances_together_ = 0;
+  AxisPair touchdown_legs_angle_{};
+  std::optional<double> touchdown_height_;  // m, the body's at the last touchdown
   // The state machine's legs 0 and 1: the gait's groups in stance order
-  // (after a switch: the group landing first, then the other).
+  // (after a switch: the group landing first, then the other); a gait of
+  // one group uses leg 0 alone.
   std::array<VirtualLeg, 2> virtual_legs_;
 };
 

@@ -17,9 +17,10 @@ struct Gait {
   // first stands first.
   std::vector<int> stance_order;
   // The body axis an alternating stance rocks it about: bound pitches (y),
-  // pace rolls (x), trot rocks about the diagonals. A planar robot cannot
-  // roll, so its controller refuses a gait that rocks about x.
-  enum class RockingAxis { Diagonal, Roll, Pitch };
+  // pace rolls (x), trot rocks about the diagonals; the pronk, every foot
+  // standing together, rocks about none. A planar robot cannot roll, so its
+  // controller refuses a gait that rocks about x.
+  enum class RockingAxis { Diagonal, Roll, Pitch, None };
   RockingAxis rocking_axis = RockingAxis::Diagonal;
   // Foot centring: a group whose hips sit off the body centre places its feet
   // relative to the body centre instead of its own hip centre (a trot pair's
@@ -32,6 +33,10 @@ struct Gait {
   // so many of its stances (empty: switches go straight to the new gait).
   std::string leave_through = {};
   int leave_through_stances = 0;
+  // A switch into this gait from any gait but this one passes through it
+  // first, for so many of its stances (empty: switches come straight in).
+  std::string enter_through = {};
+  int enter_through_stances = 0;
 };
 
 // Throws InputError (naming the gait) unless the gait groups exactly the legs

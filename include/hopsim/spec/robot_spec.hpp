@@ -56,6 +56,16 @@ struct ControllerSpec {
   double yaw_kp = 0;         // N m/rad, quadruped: stance yaw servo stiffness
   double yaw_kd = 0;         // N m s/rad, quadruped: stance yaw servo damping
   double pitch_torque_limit = 0;  // N m, quadruped: stance attitude torque about y saturates here (inf: none)
+  // The pronk (quadruped, a gait of one group; control/pronk_laws.hpp).
+  double pronk_stiffness = 0;   // N/m, each standing leg a spring about its full length
+  double pronk_thrust = 0;      // N, extra push while a standing leg extends
+  double pronk_tilt_kp = 0;     // N m/rad, stance tilt servo through the legs' thrust
+  double pronk_tilt_kd = 0;     // N m s/rad
+  double pronk_leg_weight = 0;  // the legs' swing in the tilt servo, per unit of body tilt
+  double pronk_landing_kp = 0;  // N/m, flight slider servo to the lengths that land every foot at once
+  double pronk_landing_kd = 0;  // N s/m
+  double pronk_entry_rise = 0;  // m/s, a switch into the pronk waits for a liftoff rising this fast
+  double pronk_entry_speed_margin = 0;  // m/s, ... and no faster than the pronk's speed limit plus this
   // Tracking mode (off in the thesis): a speed loop around the laws above.
   bool track = false;              // on: --track
   double track_ki = 0;             // 1/s, integral gain on the speed error

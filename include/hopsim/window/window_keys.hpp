@@ -28,9 +28,10 @@ enum class WindowAction {
   TurnRight,           // arrow right
   ToggleTracking,      // t: tracking mode on and off
   Push,                // p: a push on the body (command_keys: push_for_key)
-  ChooseGait1,         // 1, 2, 3: the quadruped's gaits in gaits() order (trot, pace, bound)
+  ChooseGait1,         // 1-4: the quadruped's gaits in gaits() order (trot, pace, bound, pronk)
   ChooseGait2,
   ChooseGait3,
+  ChooseGait4,
 };
 
 // The index in gaits() a gait key chooses; -1 for other actions.

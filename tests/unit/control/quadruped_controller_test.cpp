@@ -62,17 +62,15 @@ TEST(QuadrupedController, PaceIsRefusedInTwoDimensionsWhereItIsATrot) {
   EXPECT_NO_THROW(make_controller(test::shipped_robot("quadruped3d.toml", {}, "pace"), MotionCommand{}, "pace"));
 }
 
-TEST(QuadrupedController, RefusesAGaitOfOtherThanTwoGroups) {
-  // The leg-state machine alternates two virtual legs: one group of four (a
-  // pronk) or four single legs are valid gaits it cannot run.
+TEST(QuadrupedController, RefusesAGaitOfMoreThanTwoGroups) {
+  // One group (the pronk) stands and flies as one, two alternate; four
+  // single legs (a walk) are a valid gait it cannot sequence.
   const RobotSpec spec = test::shipped_robot("quadruped3d.toml");
-  const Gait pronk{"pronk", {{0, 1, 2, 3}}, {0}};
-  const std::string error = construction_error(spec, pronk);
-  EXPECT_NE(error.find("gait \"pronk\": 1 groups of legs; the quadruped controller alternates exactly two"),
+  EXPECT_EQ(construction_error(spec, gait_named("pronk")), "");
+  const std::string error = construction_error(spec, {"walk", {{0}, {1}, {2}, {3}}, {0, 3, 1, 2}});
+  EXPECT_NE(error.find("gait \"walk\": 4 groups of legs; the quadruped controller runs one group or alternates two"),
             std::string::npos)
       << error;
-  EXPECT_NE(construction_error(spec, {"walk", {{0}, {1}, {2}, {3}}, {0, 3, 1, 2}}).find("4 groups"),
-            std::string::npos);
 }
 
 TEST(QuadrupedController, RefusesAGaitThatDoesNotGroupItsLegs) {
@@ -309,6 +307,116 @@ TEST(GaitSwitch, ThePaceLeavesForTheBoundThroughATrot) {
       EXPECT_EQ(*regrouped, gait_named("bound").groups);
     }
   }
+}
+
+// The pronk (control/pronk_laws.hpp): one group of every leg, no leg-state machine.
+struct Pronking {
+  RobotSpec spec = test::shipped_robot("quadruped3d.toml", {}, "pronk");
+  QuadrupedController controller{spec, MotionCommand{}, gait_named("pronk")};
+  Estimate e = airborne(spec, gait_named("pronk"));
+};
+
+TEST(Pronk, FliesEveryLegToOnePlacementAndLevelsTheFeetOfATiltedBody) {
+  Pronking s;
+  s.e.velocity = {0.5, 0, -1.0};  // falling, forward
+  s.e.angles.pitch = 0.1;         // nose down: the front hips (x > 0: legs 2 and 4) are lower
+  const ControllerOutput out = s.controller.update(s.e);
+  EXPECT_EQ(out.trace.leg_state, 1);
+  for (int leg = 1; leg < 4; ++leg) {
+    EXPECT_EQ(out.trace.legs[leg].hip_angle_desired, out.trace.legs[0].hip_angle_desired) << leg;
+    EXPECT_EQ(out.command.legs[leg].slider_lower_stop, s.spec.slider.lower_stop) << leg;
+  }
+  // The sliders servo toward the landing lengths: the front legs' shorter by
+  // the hips' height difference, so the front's force is lower by kp times it.
+  const double drop = 2 * 0.15 * std::sin(0.1);
+  EXPECT_NEAR(out.command.legs[0].slider_force, 0, 1e-9) << "a rear leg: at its full length already";
+  EXPECT_NEAR(out.command.legs[1].slider_force, -s.spec.controller.pronk_landing_kp * drop, 1e-9);
+  EXPECT_EQ(out.command.legs[3].slider_force, out.command.legs[1].slider_force);
+  // Rising: every foot retracted.
+  s.e.velocity.z() = 1.0;
+  for (const LegCommand& c : s.controller.update(s.e).command.legs)
+    EXPECT_EQ(c.slider_force, s.spec.controller.retraction_force);
+}
+
+TEST(Pronk, StandsWithTheLegsThrustNotTheHipsTorque) {
+  Pronking s;
+  const Gait& pronk = gait_named("pronk");
+  land(s.e, pronk, 0);
+  s.e.angles.pitch = 0.1;  // nose down, heading held: no yaw couple either
+  const ControllerOutput out = s.controller.update(s.e);
+  EXPECT_EQ(out.trace.leg_state, 2);
+  for (int leg = 0; leg < 4; ++leg) {
+    EXPECT_EQ(out.command.legs[leg].hip_torque, (AxisPair{0.0, 0.0})) << leg;
+    EXPECT_EQ(out.command.legs[leg].slider_lower_stop, s.spec.slider.lower_stop) << leg;
+  }
+  // At full length each leg pushes its extension thrust; the tilt servo adds
+  // at the front (legs 2 and 4) what it takes from the rear, lifting the nose.
+  const ControllerSpec& c = s.spec.controller;
+  const double thrust = c.pronk_thrust;
+  const double tilt = c.pronk_tilt_kp * 0.1 / (4 * 0.15);  // the moment over four hips 0.15 m from the axis
+  EXPECT_NEAR(out.command.legs[1].slider_force, thrust + tilt, 1e-9);
+  EXPECT_NEAR(out.command.legs[3].slider_force, thrust + tilt, 1e-9);
+  EXPECT_NEAR(out.command.legs[0].slider_force, thrust - tilt, 1e-9);
+  EXPECT_NEAR(out.command.legs[2].slider_force, thrust - tilt, 1e-9);
+  EXPECT_EQ(s.controller.summary_counts(), (SummaryCounts{{"stance_count_pair1", 1}, {"stance_count_pair2", 0}}));
+}
+
+TEST(Pronk, SwitchesAtItsLiftoffAndIsEnteredThroughATrot) {
+  Pronking s;
+  const Gait &pronk = gait_named("pronk"), &trot = gait_named("trot");
+  s.controller.request_gait("bound");
+  Estimate standing = s.e;
+  land(standing, pronk, 0);
+  EXPECT_FALSE(step(s.controller, standing));
+  ASSERT_EQ(s.controller.regroup(s.e), gait_named("bound").groups) << "the pronk's liftoff";
+  s.controller.update(airborne(s.spec, gait_named("bound")));
+  // Back from the bound: its pitching is damped by a trot first (Gait::enter_through).
+  ASSERT_EQ(pronk.enter_through, "trot");
+  ASSERT_GT(pronk.enter_through_stances, 0);
+  s.controller.request_gait("pronk");
+  const Gait& bound = gait_named("bound");
+  Estimate bound_standing = airborne(s.spec, bound);
+  land(bound_standing, bound, 0);
+  step(s.controller, bound_standing);
+  ASSERT_EQ(step(s.controller, airborne(s.spec, bound)), trot.groups);
+  for (int k = 0; k < pronk.enter_through_stances; ++k) {
+    Estimate trot_standing = airborne(s.spec, trot);
+    land(trot_standing, trot, k % 2);
+    EXPECT_FALSE(step(s.controller, trot_standing)) << k;
+    Estimate rising = airborne(s.spec, trot);
+    rising.velocity.z() = s.spec.controller.pronk_entry_rise;
+    const auto regrouped = s.controller.regroup(rising);
+    if (k + 1 < pronk.enter_through_stances) {
+      EXPECT_FALSE(regrouped) << k;
+      s.controller.update(rising);
+    } else {
+      ASSERT_TRUE(regrouped);
+      EXPECT_EQ(*regrouped, pronk.groups);
+    }
+  }
+}
+
+TEST(Pronk, IsEnteredOnlyFromALiftoffThatFliesIt) {
+  // Every foot lands at once after the switch, so the trot's liftoff must
+  // rise fast enough for the legs to level and not be faster than the pronk holds.
+  Switching s;
+  const Gait& trot = gait_named("trot");
+  const ControllerSpec& pronk = *s.spec.controller_for_gait("pronk");
+  s.controller.request_gait("pronk");
+  int stances = 0;
+  const auto lift_off = [&](double rise, double speed) {
+    Estimate standing = airborne(s.spec, trot);
+    land(standing, trot, stances++ % 2);  // the groups in turn, as the leg-state machine expects
+    step(s.controller, standing);
+    Estimate flying = airborne(s.spec, trot);
+    flying.velocity = {speed, 0, rise};
+    const auto regrouped = s.controller.regroup(flying);
+    if (!regrouped) s.controller.update(flying);
+    return regrouped.has_value();
+  };
+  EXPECT_FALSE(lift_off(0.5 * pronk.pronk_entry_rise, 1.0)) << "too low a hop";
+  EXPECT_FALSE(lift_off(pronk.pronk_entry_rise, pronk.max_speed + pronk.pronk_entry_speed_margin + 0.1)) << "too fast";
+  EXPECT_TRUE(lift_off(pronk.pronk_entry_rise, 1.0));
 }
 
 TEST(GaitSwitch, RefusesAGaitTheRobotCannotSwitchTo) {

@@ -150,11 +150,11 @@ TEST(CommandSchedule, GaitSwitchesAloneOrWithACommand) {
                 "cmds.toml: command[2].speed: must be within [-1.1, 1.1]");
   EXPECT_EQ(error_of("[[command]]\nat_s = 1\ngait = \"gallop\"\n", spec),
             "cmds.toml: command[1].gait: \"gallop\" is not a gait " + spec.source +
-                " switches to during a run (allowed: trot, pace, bound)");
+                " switches to during a run (allowed: trot, pace, bound, pronk)");
   const RobotSpec planar = test::shipped_robot("quadruped2d.toml");
   EXPECT_EQ(error_of("[[command]]\nat_s = 1\ngait = \"pace\"\n", planar),
             "cmds.toml: command[1].gait: \"pace\" is not a gait " + planar.source +
-                " switches to during a run (allowed: trot, bound)");
+                " switches to during a run (allowed: trot, bound, pronk)");
   const RobotSpec monopod = test::shipped_robot("monopod3d.toml");
   EXPECT_EQ(error_of("[[command]]\nat_s = 1\ngait = \"trot\"\n", monopod),
             "cmds.toml: command[1].gait: \"trot\" is not a gait " + monopod.source +

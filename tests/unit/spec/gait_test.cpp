@@ -31,7 +31,11 @@ TEST(Gaits, GroupTheLegsAsThesisSection52) {
   EXPECT_EQ(gait_named("trot").groups, (Groups{{0, 3}, {1, 2}}));
   EXPECT_EQ(gait_named("pace").groups, (Groups{{0, 1}, {2, 3}}));
   EXPECT_EQ(gait_named("bound").groups, (Groups{{0, 2}, {1, 3}}));
-  for (const Gait& gait : gaits()) EXPECT_EQ(gait.stance_order, (std::vector<int>{0, 1})) << gait.name;
+  for (const std::string name : {"trot", "pace", "bound"})
+    EXPECT_EQ(gait_named(name).stance_order, (std::vector<int>{0, 1})) << name;
+  // The pronk: every leg in one group, standing alone in its cycle.
+  EXPECT_EQ(gait_named("pronk").groups, (Groups{{0, 1, 2, 3}}));
+  EXPECT_EQ(gait_named("pronk").stance_order, (std::vector<int>{0}));
   EXPECT_EQ(gait_names().front(), "trot");  // the executable's default
 }
 
@@ -43,6 +47,7 @@ TEST(Gaits, EachTableRowIsAValidGroupingOfTheQuadrupedsLegs) {
 TEST(Gaits, GroupTheRightHips) {
   const RobotSpec spec = test::shipped_robot("quadruped3d.toml");
   for (const Gait& gait : gaits()) {
+    if (gait.name == "pronk") continue;  // one group of all four (GroupTheLegsAsThesisSection52)
     for (const auto& group : gait.groups) {
       ASSERT_EQ(group.size(), 2u) << gait.name;
       const Vec2 a = spec.hips[group[0]], b = spec.hips[group[1]];
@@ -54,6 +59,7 @@ TEST(Gaits, GroupTheRightHips) {
   }
   EXPECT_EQ(gait_named("pace").rocking_axis, Gait::RockingAxis::Roll);
   EXPECT_EQ(gait_named("bound").rocking_axis, Gait::RockingAxis::Pitch);
+  EXPECT_EQ(gait_named("pronk").rocking_axis, Gait::RockingAxis::None);
 }
 
 TEST(Gaits, DescribeTheirGroupsInSpecLegNumbers) {

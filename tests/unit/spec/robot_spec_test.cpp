@@ -169,12 +169,14 @@ TEST(GaitSections, TheChosenGaitsValuesReplaceTheFilesAndSetStillWins) {
 
 TEST(GaitSections, EachGaitARunMaySwitchToHasItsControllerValues) {
   const RobotSpec trot = test::shipped_robot("quadruped3d.toml", {{"controller.k1", "90"}});
-  ASSERT_EQ(trot.gait_controllers.size(), 3u);
+  ASSERT_EQ(trot.gait_controllers.size(), 4u);
   EXPECT_EQ(trot.gait_controllers[0].first, "trot");
   EXPECT_EQ(trot.controller_for_gait("trot")->extension_force, 400);
   EXPECT_EQ(trot.controller_for_gait("pace")->extension_force, 150);
   EXPECT_EQ(trot.controller_for_gait("pace")->pitch_torque_limit, 200);
   EXPECT_EQ(trot.controller_for_gait("bound")->track_max_speed, 1.1);
+  EXPECT_EQ(trot.controller_for_gait("pronk")->max_speed, 1.2);
+  EXPECT_EQ(trot.controller_for_gait("pronk")->track_max_speed, 1.3);
   for (const auto& [gait, controller] : trot.gait_controllers) EXPECT_EQ(controller.k1, 90) << gait;  // --set wins
   EXPECT_EQ(trot.controller_for_gait("gallop"), nullptr);
   // A planar robot cannot pace; the robots without gaits have none.
@@ -194,7 +196,7 @@ TEST(GaitSections, BadSectionsAreNamedWithTheirGait) {
   const std::string quadruped = shipped_text("quadruped3d.toml");
   auto with = [&](const std::string& section) { return quadruped + "\n" + section + "\n"; };
   EXPECT_EQ(error_of(with("[gait.gallop.controller]\nk1 = 1.0")),
-            "robot.toml: gait.gallop: gait \"gallop\": unknown (known gaits: trot, pace, bound)");
+            "robot.toml: gait.gallop: gait \"gallop\": unknown (known gaits: trot, pace, bound, pronk)");
   EXPECT_EQ(error_of(with("[gait.trot.controller]\nbogus = 1.0")).rfind("robot.toml: gait.trot.controller.bogus: unknown key", 0), 0u);
   EXPECT_NE(error_of(with("[gait.trot.robot]\nname = \"x\"")).find("robot.* cannot vary by gait"), std::string::npos);
   // A bad value names the gait even when another gait runs.
@@ -204,7 +206,7 @@ TEST(GaitSections, BadSectionsAreNamedWithTheirGait) {
   EXPECT_EQ(error_of(shipped_text("monopod2d.toml") + "\n[gait.trot.controller]\nk1 = 1.0\n"),
             "robot.toml: gait: only a quadruped's file has gait sections ([gait.<name>.<section>])");
   EXPECT_EQ(error_of(shipped_text("monopod2d.toml"), {}, "trot"), "robot.toml: gait \"trot\": only a quadruped has gaits");
-  EXPECT_EQ(error_of(quadruped, {}, "gallop"), "robot.toml: gait \"gallop\": unknown (known gaits: trot, pace, bound)");
+  EXPECT_EQ(error_of(quadruped, {}, "gallop"), "robot.toml: gait \"gallop\": unknown (known gaits: trot, pace, bound, pronk)");
 }
 
 TEST(RobotSpec, MissingFileIsNamed) {
