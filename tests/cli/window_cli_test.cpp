@@ -499,6 +499,16 @@ TEST_F(WindowCli, PPushesTheRobotAndTheLogShowsTheForce) {
   EXPECT_EQ(std::count(force.begin(), force.end(), 0.0) + pushed_steps, static_cast<long>(force.size()));
 }
 
+// A log's gait column (gaits() indices) with one switch: `from` until some step, `to` from then on.
+void expect_one_switch(const std::vector<double>& gait, double from, double to) {
+  ASSERT_FALSE(gait.empty());
+  EXPECT_EQ(gait.front(), from);
+  EXPECT_EQ(gait.back(), to);
+  const auto first_new = std::find(gait.begin(), gait.end(), to);
+  EXPECT_TRUE(std::all_of(gait.begin(), first_new, [&](double g) { return g == from; }));
+  EXPECT_TRUE(std::all_of(first_new, gait.end(), [&](double g) { return g == to; }));
+}
+
 TEST_F(WindowCli, GaitKeysSwitchTheQuadrupedsGaitAndTheLogShowsIt) {
   start_xvfb(320, 240);
   start_program({"--window", "--size", "320x240", "--duration", "600", "--csv", "window.csv"}, "quadruped");
@@ -508,14 +518,7 @@ TEST_F(WindowCli, GaitKeysSwitchTheQuadrupedsGaitAndTheLogShowsIt) {
   std::this_thread::sleep_for(1500ms);
   key("ctrl+x");
   ASSERT_EQ(wait_exit(), 0) << slurp(dir_ / "err.txt");
-  const std::vector<double> gait = column_of(slurp(dir_ / "window.csv"), "gait");
-  ASSERT_FALSE(gait.empty());
-  EXPECT_EQ(gait.front(), 0) << "trot";
-  EXPECT_EQ(gait.back(), 2) << "bound";
-  // One switch: trot until some step, bound from then on.
-  const auto first_bound = std::find(gait.begin(), gait.end(), 2.0);
-  EXPECT_TRUE(std::all_of(gait.begin(), first_bound, [](double g) { return g == 0; }));
-  EXPECT_TRUE(std::all_of(first_bound, gait.end(), [](double g) { return g == 2; }));
+  expect_one_switch(column_of(slurp(dir_ / "window.csv"), "gait"), 0, 2);  // trot, then bound
 }
 
 TEST_F(WindowCli, AGaitKeyBringsTheSpeedKeysToTheNewGaitsLimit) {
@@ -549,10 +552,7 @@ TEST_F(WindowCli, KeyFourSwitchesToThePronkAtItsLimit) {
   std::this_thread::sleep_for(1500ms);
   key("ctrl+x");
   ASSERT_EQ(wait_exit(), 0) << slurp(dir_ / "err.txt");
-  const std::vector<double> gait = column_of(slurp(dir_ / "window.csv"), "gait");
-  ASSERT_FALSE(gait.empty());
-  EXPECT_EQ(gait.front(), 0) << "trot";
-  EXPECT_EQ(gait.back(), 3) << "pronk";
+  expect_one_switch(column_of(slurp(dir_ / "window.csv"), "gait"), 0, 3);  // trot, then pronk
 }
 
 TEST_F(WindowCli, AGaitKeySaysWhatTheRobotCannotSwitchTo) {
