@@ -237,5 +237,18 @@ TEST(GaitTransition, ChainsOfThreeSwitches) {
   EXPECT_LE(chain_failures("quadruped2d.toml", {"trot", "bound", "trot", "bound"}, true), 7);
 }
 
+// Chains through the pronk, switches 15 s apart. Measured falls + stalls:
+// none in thesis mode, and none through the pace; in tracking mode 2 (3D)
+// and 3 falls + 1 stall (2D) where the pronk comes after 15 s of bound: each
+// fall 0.7-1.4 s after the pronk took over from the trot between them.
+TEST(GaitTransition, ChainsThroughThePronk) {
+  EXPECT_LE(chain_failures("quadruped3d.toml", {"trot", "pronk", "bound", "pronk"}, false), 0);
+  EXPECT_LE(chain_failures("quadruped3d.toml", {"trot", "pronk", "bound", "pronk"}, true), 2);
+  EXPECT_LE(chain_failures("quadruped3d.toml", {"pronk", "pace", "pronk", "trot"}, false), 0);
+  EXPECT_LE(chain_failures("quadruped3d.toml", {"pronk", "pace", "pronk", "trot"}, true), 0);
+  EXPECT_LE(chain_failures("quadruped2d.toml", {"trot", "pronk", "bound", "pronk"}, false), 0);
+  EXPECT_LE(chain_failures("quadruped2d.toml", {"trot", "pronk", "bound", "pronk"}, true), 4);
+}
+
 }  // namespace
 }  // namespace hopsim
