@@ -32,13 +32,16 @@ double tilt_servo_moment(double body_angle, double body_rate, double legs_swing,
 
 std::array<double, kMaxLegs> tilt_thrusts(std::span<const Vec2> hips, double moment_y, double moment_x) {
   // Rows: moment about y (a push F at x makes -x F), about x (y F), the sum.
+  // Sized at most kMaxLegs at compile time: no allocation in the step.
+  using Rows = Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::ColMajor, 3, kMaxLegs>;
+  using Thrusts = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxLegs, 1>;
   const Eigen::Index n = static_cast<Eigen::Index>(hips.size());
-  Eigen::Matrix<double, 3, Eigen::Dynamic> rows(3, n);
+  Rows rows(3, n);
   for (Eigen::Index i = 0; i < n; ++i) rows.col(i) << -hips[i].x(), hips[i].y(), 1.0;
   // The minimum-norm solution; the orthogonal decomposition drops a row no
   // hip can act on (about x when every hip lies on y = 0).
   const Eigen::Vector3d wanted(moment_y, moment_x, 0.0);
-  const Eigen::VectorXd thrust = rows.completeOrthogonalDecomposition().solve(wanted);
+  const Thrusts thrust = Eigen::CompleteOrthogonalDecomposition<Rows>(rows).solve(wanted);
   std::array<double, kMaxLegs> out{};
   for (Eigen::Index i = 0; i < n; ++i) out[static_cast<size_t>(i)] = thrust(i);
   return out;
