@@ -102,7 +102,7 @@ std::optional<std::vector<std::vector<int>>> QuadrupedController::regroup(const 
   requested_gait_.clear();
   gait_number_ = gait_index(gait_.name);
   gains_ = *spec_.controller_for_gait(gait_.name);
-  speed_loop_.set_gains(gains_);
+  speed_loop_.switch_gait(gains_);
   // Lands first: the group whose centre (body frame) the body's roll and
   // pitch rates lift fastest, dz/dt = y roll_rate - x pitch_rate (small
   // angles); the other group's retracted feet clear the ground as its side

@@ -136,48 +136,51 @@ TEST(GaitTransition, TrotToBound) {
   expect_transitions("quadruped3d.toml", "trot", "bound", true, 0, 0, 0);
 }
 // Out of the pace its side-to-side rocking lands the new pairs a foot at a
-// time until it dies: the trot holds within 4.0 s (thesis) and 5.8 s
+// time until it dies: the trot holds within 4.0 s (thesis) and 2.9 s
 // (tracking); the bound, reached through 12 stances of trot
-// (Gait::leave_through), 1.3 s after that trot, with 1 fall in 20 each.
+// (Gait::leave_through), 1.3 and 1.1 s after that trot, with 1 fall in 20
+// each (thesis seed 6, tracking seed 13).
 TEST(GaitTransition, PaceToTrot) {
   expect_transitions("quadruped3d.toml", "pace", "trot", false, 0, 0, 4.0);
-  expect_transitions("quadruped3d.toml", "pace", "trot", true, 0, 0, 5.8);
+  expect_transitions("quadruped3d.toml", "pace", "trot", true, 0, 0, 2.9);
 }
 TEST(GaitTransition, PaceToBound) {
   expect_transitions("quadruped3d.toml", "pace", "bound", false, 1, 0, 1.3);
-  expect_transitions("quadruped3d.toml", "pace", "bound", true, 1, 0, 0.8);
+  expect_transitions("quadruped3d.toml", "pace", "bound", true, 1, 0, 1.1);
 }
-// Out of the bound: its pitching swing dies within 1.4 s for the trot (1
-// fall in 20 tracking, never established in that run) and 1.9 s for the pace.
+// Out of the bound: its pitching swing dies within 1.4 s for the trot in
+// thesis mode and 3.4 s in tracking mode, where the trot starts short of
+// speed (the speed loop's integral starts again at a switch), and within
+// 1.8 and 2.0 s for the pace, where 1 of 20 falls tracking (seed 12).
 TEST(GaitTransition, BoundToTrot) {
   expect_transitions("quadruped3d.toml", "bound", "trot", false, 0, 0, 1.4);
-  expect_transitions("quadruped3d.toml", "bound", "trot", true, 1, 1, 1.4);
+  expect_transitions("quadruped3d.toml", "bound", "trot", true, 0, 0, 3.4);
 }
 TEST(GaitTransition, BoundToPace) {
   expect_transitions("quadruped3d.toml", "bound", "pace", false, 0, 0, 1.8);
-  expect_transitions("quadruped3d.toml", "bound", "pace", true, 0, 0, 1.9);
+  expect_transitions("quadruped3d.toml", "bound", "pace", true, 1, 0, 2.0);
 }
-// 2D: trot -> bound holds from its first stances, but 4 of 20 fall in
-// tracking mode within 3 s; bound -> trot does not fall and holds within
-// 3.8 s, but in thesis mode 2 of 20 stall (seeds 4 and 20: the trot's hops
-// shrink until a pair stands still; one of them never established).
+// 2D: trot -> bound holds from its first stances, and no run falls (with
+// the trot's speed integral carried into the bound, 4 of 20 fell tracking);
+// bound -> trot does not fall and holds within 3.8 s (thesis) and 3.5 s
+// (tracking), but in thesis mode 2 of 20 stall (seeds 4 and 20: the trot's
+// hops shrink until a pair stands still; one of them never established).
 TEST(GaitTransition, PlanarTrotToBound) {
   expect_transitions("quadruped2d.toml", "trot", "bound", false, 0, 0, 0);
-  expect_transitions("quadruped2d.toml", "trot", "bound", true, 4, 0, 0);
+  expect_transitions("quadruped2d.toml", "trot", "bound", true, 0, 0, 0);
 }
 TEST(GaitTransition, PlanarBoundToTrot) {
   expect_transitions("quadruped2d.toml", "bound", "trot", false, 0, 1, 3.8, 2);
-  expect_transitions("quadruped2d.toml", "bound", "trot", true, 0, 0, 3.8);
+  expect_transitions("quadruped2d.toml", "bound", "trot", true, 0, 0, 3.5);
 }
 
 // Into and out of the pronk (issue 13 item 3). Out of it every new grouping
-// holds within 0.36 s (2D tracking trot: 0.98 s) and no run falls. Into it
-// from the trot the pronk holds from its first stance (0.28 s); from the
-// pace and the bound it is reached through a trot (Gait::enter_through and
-// the pace's leave_through) and holds within 1.2 s of that. What fails is
-// that trot, as in BoundToTrot and PlanarBoundToTrot above (the same
-// seeds): 1 fall in 3D tracking (seed 6, never established) and 2 stalls
-// in 2D thesis mode (seeds 4 and 20; one never reaches the pronk).
+// holds within 0.36 s and no run falls. Into it from the trot the pronk
+// holds from its first stance (0.28 s); from the pace and the bound it is
+// reached through a trot (Gait::enter_through and the pace's
+// leave_through) and holds within 1.2 s of that. What fails is
+// that trot, as in PlanarBoundToTrot above (the same seeds): 2 stalls in
+// 2D thesis mode (seeds 4 and 20; one never reaches the pronk).
 TEST(GaitTransition, IntoThePronk) {
   for (const bool tracking : {false, true}) {
     expect_transitions("quadruped3d.toml", "trot", "pronk", tracking, 0, 0, 0);
@@ -185,9 +188,9 @@ TEST(GaitTransition, IntoThePronk) {
     expect_transitions("quadruped2d.toml", "trot", "pronk", tracking, 0, 0, 0);
   }
   expect_transitions("quadruped3d.toml", "bound", "pronk", false, 0, 0, 0.7);
-  expect_transitions("quadruped3d.toml", "bound", "pronk", true, 1, 1, 0.3);
+  expect_transitions("quadruped3d.toml", "bound", "pronk", true, 0, 0, 1.2);
   expect_transitions("quadruped2d.toml", "bound", "pronk", false, 0, 1, 0.6, 2);
-  expect_transitions("quadruped2d.toml", "bound", "pronk", true, 0, 0, 0.7);
+  expect_transitions("quadruped2d.toml", "bound", "pronk", true, 0, 0, 1.0);
 }
 TEST(GaitTransition, OutOfThePronk) {
   for (const bool tracking : {false, true}) {
@@ -228,26 +231,27 @@ int chain_failures(const std::string& file, const std::vector<std::string>& chai
 }
 
 // Measured falls + stalls: 3D 0 (thesis) and 2 falls (tracking, in the
-// bound); 2D 1 stall (thesis) and 6 falls + 1 stall (tracking: the 2D
-// trot -> bound's falls above, twice per chain). The target is 0.
+// bound); 2D 1 stall (thesis) and 2 stalls (tracking; 6 falls and 1 stall
+// when the speed loop's integral carried over a switch). The target is 0.
 TEST(GaitTransition, ChainsOfThreeSwitches) {
   EXPECT_LE(chain_failures("quadruped3d.toml", {"trot", "pace", "bound", "trot"}, false), 0);
   EXPECT_LE(chain_failures("quadruped3d.toml", {"trot", "pace", "bound", "trot"}, true), 2);
   EXPECT_LE(chain_failures("quadruped2d.toml", {"trot", "bound", "trot", "bound"}, false), 1);
-  EXPECT_LE(chain_failures("quadruped2d.toml", {"trot", "bound", "trot", "bound"}, true), 7);
+  EXPECT_LE(chain_failures("quadruped2d.toml", {"trot", "bound", "trot", "bound"}, true), 2);
 }
 
 // Chains through the pronk, switches 15 s apart. Measured falls + stalls:
-// none in thesis mode, and none through the pace; in tracking mode 2 (3D)
-// and 3 falls + 1 stall (2D) where the pronk comes after 15 s of bound: each
-// fall 0.7-1.4 s after the pronk took over from the trot between them.
+// none but 1 stall in 2D tracking mode (seed 18). With the speed loop's
+// integral carried over each switch, 2 (3D) and 3 falls + 1 stall (2D)
+// fell in tracking mode 0.7-1.4 s after the pronk took over from the trot
+// that follows 15 s of bound.
 TEST(GaitTransition, ChainsThroughThePronk) {
   EXPECT_LE(chain_failures("quadruped3d.toml", {"trot", "pronk", "bound", "pronk"}, false), 0);
-  EXPECT_LE(chain_failures("quadruped3d.toml", {"trot", "pronk", "bound", "pronk"}, true), 2);
+  EXPECT_LE(chain_failures("quadruped3d.toml", {"trot", "pronk", "bound", "pronk"}, true), 0);
   EXPECT_LE(chain_failures("quadruped3d.toml", {"pronk", "pace", "pronk", "trot"}, false), 0);
   EXPECT_LE(chain_failures("quadruped3d.toml", {"pronk", "pace", "pronk", "trot"}, true), 0);
   EXPECT_LE(chain_failures("quadruped2d.toml", {"trot", "pronk", "bound", "pronk"}, false), 0);
-  EXPECT_LE(chain_failures("quadruped2d.toml", {"trot", "pronk", "bound", "pronk"}, true), 4);
+  EXPECT_LE(chain_failures("quadruped2d.toml", {"trot", "pronk", "bound", "pronk"}, true), 1);
 }
 
 }  // namespace

@@ -39,11 +39,14 @@ class SpeedLoop {
   SpeedLoop(const ControllerSpec& gains, double step)
       : gains_(gains), step_(step), guidance_(gains, step), was_tracking_(gains.track) {}
   VelocityTargets update(const MotionCommand& command, const Estimate& estimate);
-  // Another gait's gains (a gait switch): the integral, the ramp and the
-  // heading carry on, within the new limits.
-  void set_gains(const ControllerSpec& gains) {
+  // Another gait's gains (a gait switch): the ramp and the heading carry
+  // on, within the new limits. The integral starts again from zero: it
+  // learnt the old gait's shortfall, and a gait that falls short by less
+  // then runs too fast (README, Gait transitions).
+  void switch_gait(const ControllerSpec& gains) {
     gains_ = gains;
     guidance_.set_gains(gains);
+    integral_ = Vec2::Zero();
   }
   // The targets' frame and path progress written into a controller's trace.
   static void trace(const VelocityTargets& targets, ControllerTrace& trace);

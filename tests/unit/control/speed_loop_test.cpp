@@ -110,6 +110,21 @@ TEST(SpeedLoop, AHeadingTurnsTheCommandAndWhatTheLoopLearnt) {
   EXPECT_NEAR(t.placement.y(), 0.5 + loop.integral().x(), 1e-12);
 }
 
+TEST(SpeedLoop, AGaitSwitchKeepsTheRampAndStartsTheIntegralAgain) {
+  SpeedLoop loop(tracking_gains(), kStep);
+  const MotionCommand command = velocity_command({3.0, 0.0});
+  for (int i = 0; i < 100; ++i) loop.update(command, moving_at({0.0, 0.0}));
+  ASSERT_GT(loop.integral().x(), 0);
+  ControllerSpec next = tracking_gains();
+  next.track_max_speed = 0.3;  // the new gait's limit, below where the ramp has got to (0.5)
+  loop.switch_gait(next);
+  EXPECT_EQ(loop.integral(), Vec2::Zero()) << "it learnt the old gait's shortfall";
+  const double ramped = 0.5 - next.track_acceleration * kStep;  // down toward the new limit
+  const VelocityTargets t = loop.update(command, moving_at({ramped, 0.0}));
+  EXPECT_NEAR(t.desired.x(), ramped, 1e-12) << "the ramp goes on from where it was";
+  EXPECT_NEAR(loop.integral().x(), 0, 1e-12) << "running at the ramp's speed: no error to learn";
+}
+
 TEST(SpeedLoop, ACommandsOwnTrackFlagOverridesTheFile) {
   ControllerSpec gains = tracking_gains();
   gains.track = false;
