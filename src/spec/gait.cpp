@@ -44,8 +44,10 @@ namespace {
 // A pace rocks side to side (+-13 deg of roll at 95 deg/s): the pairs of a
 // bound, each with a foot on either side, then land one foot at a time. Its
 // switches to the bound pass through this many stances of trot, whose
-// diagonal pairs damp the rocking (within 4 stances).
-constexpr int kPaceLeaveThroughTrot = 12;
+// diagonal pairs damp the rocking (within 4 stances) and then settle the
+// trot the bound starts from: with 12 stances, 12 of 320 runs through the
+// pace fell (README, Gait transitions), with 20, 3.
+constexpr int kPaceLeaveThroughTrot = 20;
 constexpr int kPronkEnterThroughTrot = 8;
 }  // namespace
 
