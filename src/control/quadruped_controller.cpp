@@ -96,6 +96,8 @@ std::optional<std::vector<std::vector<int>>> QuadrupedController::regroup(const 
     then_stances = requested.enter_through_stances;
   }
   if (next->groups.size() == 1 && !can_fly_into(e, *next)) return std::nullopt;
+  // The pace's rocking goes on into the trot it leaves through (README, Gait transitions).
+  leaving_pace_ = gait_.rocking_axis == Gait::RockingAxis::Roll;
   gait_ = *next;
   then_gait_ = then;
   then_after_stances_ = then_stances;
@@ -221,9 +223,14 @@ void QuadrupedController::stand(const Estimate& e, const Frame& f, const Virtual
   attitude[kAxisY] = std::clamp(
       stance_attitude_torque(e.angles.pitch, e.angle_rates.y(), f.velocity.x(), gains.k3, gains.k4, gains.k5),
       -gains.pitch_torque_limit, gains.pitch_torque_limit);
-  if (axis_count_ == 2)
+  if (axis_count_ == 2) {
+    // Stiffer about x in the trot after a pace: its rocking dies within 3
+    // strides. A stiffer rate term is no help: k4 1.25 times over fell 3 and
+    // 2 of 20 (the full torque on each standing leg is near its limit at 4 ms).
+    const double roll_k3 = leaving_pace_ ? gains.k3_roll_after_pace : gains.k3;
     attitude[kAxisX] =
-        stance_attitude_torque(e.angles.roll, e.angle_rates.x(), -f.velocity.y(), gains.k3, gains.k4, gains.kx5);
+        stance_attitude_torque(e.angles.roll, e.angle_rates.x(), -f.velocity.y(), roll_k3, gains.k4, gains.kx5);
+  }
   std::array<AxisPair, kMaxLegs> torque{};
   std::array<double, kMaxLegs> slider_force{};
   for (size_t i = 0; i < n; ++i) {

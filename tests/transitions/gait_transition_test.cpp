@@ -136,17 +136,18 @@ TEST(GaitTransition, TrotToBound) {
   expect_transitions("quadruped3d.toml", "trot", "bound", true, 0, 0, 0);
 }
 // Out of the pace its side-to-side rocking lands the new pairs a foot at a
-// time until it dies: the trot holds within 4.0 s (thesis) and 2.9 s
-// (tracking); the bound, reached through 20 stances of trot
-// (Gait::leave_through), within 0.3 and 1.6 s after that trot, and no run
-// falls (with 12 stances, 1 in 20 each: thesis seed 6, tracking seed 13).
+// time until it dies: the trot, holding the roll with
+// controller.k3_roll_after_pace, holds within 1.2 s (thesis) and 1.8 s
+// (tracking; with k3, 4.0 and 2.9 s); the bound, reached through 20
+// stances of trot (Gait::leave_through), within 0.5 and 0.3 s after that
+// trot, and no run falls (with 12 stances, 1 in 20 each).
 TEST(GaitTransition, PaceToTrot) {
-  expect_transitions("quadruped3d.toml", "pace", "trot", false, 0, 0, 4.0);
-  expect_transitions("quadruped3d.toml", "pace", "trot", true, 0, 0, 2.9);
+  expect_transitions("quadruped3d.toml", "pace", "trot", false, 0, 0, 0);
+  expect_transitions("quadruped3d.toml", "pace", "trot", true, 0, 0, 0);
 }
 TEST(GaitTransition, PaceToBound) {
-  expect_transitions("quadruped3d.toml", "pace", "bound", false, 0, 0, 0.3);
-  expect_transitions("quadruped3d.toml", "pace", "bound", true, 0, 0, 1.6);
+  expect_transitions("quadruped3d.toml", "pace", "bound", false, 0, 0, 0);
+  expect_transitions("quadruped3d.toml", "pace", "bound", true, 0, 0, 0);
 }
 // Out of the bound: its pitching swing dies within 1.4 s for the trot in
 // thesis mode and 3.4 s in tracking mode, where the trot starts short of
@@ -178,13 +179,13 @@ TEST(GaitTransition, PlanarBoundToTrot) {
 // holds within 0.36 s and no run falls. Into it from the trot the pronk
 // holds from its first stance (0.28 s); from the pace and the bound it is
 // reached through a trot (Gait::enter_through and the pace's
-// leave_through) and holds within 1.8 s of that. What fails is
+// leave_through) and holds within 1.2 s of that. What fails is
 // that trot, as in PlanarBoundToTrot above (the same seeds): 2 stalls in
 // 2D thesis mode (seeds 4 and 20; one never reaches the pronk).
 TEST(GaitTransition, IntoThePronk) {
   for (const bool tracking : {false, true}) {
     expect_transitions("quadruped3d.toml", "trot", "pronk", tracking, 0, 0, 0);
-    expect_transitions("quadruped3d.toml", "pace", "pronk", tracking, 0, 0, 1.8);
+    expect_transitions("quadruped3d.toml", "pace", "pronk", tracking, 0, 0, 0);
     expect_transitions("quadruped2d.toml", "trot", "pronk", tracking, 0, 0, 0);
   }
   expect_transitions("quadruped3d.toml", "bound", "pronk", false, 0, 0, 0.7);
@@ -230,12 +231,12 @@ int chain_failures(const std::string& file, const std::vector<std::string>& chai
   return falls + stalls;
 }
 
-// Measured falls + stalls: 3D 1 fall (thesis, seed 9, in the bound) and 0
-// (tracking; with 12 stances of trot after the pace, 0 and 2); 2D 1 stall
+// Measured falls + stalls: 3D 0 and 0 (with 12 stances of trot after the
+// pace and k3 in it, 0 and 2; with 20 stances, 1 and 0); 2D 1 stall
 // (thesis) and 2 stalls (tracking; 6 falls and 1 stall when the speed
 // loop's integral carried over a switch). The target is 0.
 TEST(GaitTransition, ChainsOfThreeSwitches) {
-  EXPECT_LE(chain_failures("quadruped3d.toml", {"trot", "pace", "bound", "trot"}, false), 1);
+  EXPECT_LE(chain_failures("quadruped3d.toml", {"trot", "pace", "bound", "trot"}, false), 0);
   EXPECT_LE(chain_failures("quadruped3d.toml", {"trot", "pace", "bound", "trot"}, true), 0);
   EXPECT_LE(chain_failures("quadruped2d.toml", {"trot", "bound", "trot", "bound"}, false), 1);
   EXPECT_LE(chain_failures("quadruped2d.toml", {"trot", "bound", "trot", "bound"}, true), 2);

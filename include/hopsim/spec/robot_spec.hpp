@@ -53,6 +53,7 @@ struct ControllerSpec {
   double retraction_force = 0; // N, biped/quadruped: slider force that lifts a leg (negative)
   double flight_force_limit = 0;  // N, quadruped: cap on a flying leg's extension force
   double kx5 = 0;            // N s, quadruped 3D: stance speed term about x (eq. 5.15's k_x5)
+  double k3_roll_after_pace = 0;  // N m/rad, quadruped 3D: stance roll stiffness of the trot a switch out of the pace starts
   double yaw_kp = 0;         // N m/rad, quadruped: stance yaw servo stiffness
   double yaw_kd = 0;         // N m s/rad, quadruped: stance yaw servo damping
   double pitch_torque_limit = 0;  // N m, quadruped: stance attitude torque about y saturates here (inf: none)

@@ -309,6 +309,34 @@ TEST(GaitSwitch, ThePaceLeavesForTheBoundThroughATrot) {
   }
 }
 
+TEST(GaitSwitch, TheTrotAfterAPaceHoldsTheRollStiffer) {
+  // controller.k3_roll_after_pace: the pace's rocking goes on into the trot.
+  const RobotSpec spec = test::shipped_robot("quadruped3d.toml", {}, "pace");
+  ASSERT_NE(spec.controller.k3_roll_after_pace, spec.controller.k3);
+  const Gait &pace = gait_named("pace"), &trot = gait_named("trot");
+  QuadrupedController after_pace(spec, MotionCommand{}, pace);
+  after_pace.request_gait("trot");
+  Estimate standing = airborne(spec, pace);
+  land(standing, pace, 0);
+  step(after_pace, standing);
+  ASSERT_EQ(step(after_pace, airborne(spec, pace)), trot.groups);
+  QuadrupedController trotting(spec, MotionCommand{}, trot);
+  // Both land their first trot pair rolled 0.05 rad.
+  Estimate rolled = airborne(spec, trot);
+  land(rolled, trot, 0);
+  rolled.angles.roll = 0.05;
+  const ControllerOutput switched = after_pace.update(rolled), fresh = trotting.update(rolled);
+  ASSERT_EQ(switched.trace.leg_state, fresh.trace.leg_state);
+  for (int leg : trot.groups[0]) {
+    EXPECT_NEAR(switched.command.legs[leg].hip_torque[kAxisX] - fresh.command.legs[leg].hip_torque[kAxisX],
+                (spec.controller.k3_roll_after_pace - spec.controller.k3) * 0.05, 1e-9)
+        << "leg " << leg;
+    EXPECT_NEAR(switched.command.legs[leg].hip_torque[kAxisY], fresh.command.legs[leg].hip_torque[kAxisY], 1e-9)
+        << "only about x";
+  }
+  // The next switch (to the bound) ends it: tested by the transitions' ensembles.
+}
+
 // The pronk (control/pronk_laws.hpp): one group of every leg, no leg-state machine.
 struct Pronking {
   RobotSpec spec = test::shipped_robot("quadruped3d.toml", {}, "pronk");
