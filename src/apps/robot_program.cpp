@@ -53,6 +53,7 @@ struct Options {
   double duration = 10;
   std::optional<double> speed;
   bool track = false;
+  bool adapt_to_ground = false;
   std::optional<double> heading_deg, turn_rate_deg_s;
   std::string commands_path;
   std::vector<double> velocity;
@@ -360,6 +361,7 @@ int run(const RobotEntry& program, const Options& o) {
   std::vector<Override> overrides;
   for (const auto& s : o.sets) overrides.push_back(parse_override(s));
   if (o.track) overrides.push_back({"controller.track", "true"});
+  if (o.adapt_to_ground) overrides.push_back({"controller.adapt_to_ground", "true"});
   const RobotSpec spec = load_robot(robot_path, overrides, o.gait);
   if (spec.dim != o.dim && o.robot_file.empty())
     throw InputError(robot_path + ": robot.dim is " + std::to_string(spec.dim) + " but --dim is " + std::to_string(o.dim));
@@ -516,6 +518,11 @@ int run_robot_program(const std::string& name, int argc, char** argv) {
   app.add_option("--terrain", o.terrain_path,
                  "run on this ground instead of the flat plane: FILE.toml with [[step]], [[slope]], [[gap]], "
                  "[[stairs]], [rough] (metres and degrees); the robot is blind to it unless --plan-footholds");
+  if (kind.key_groups & static_cast<KeyGroups>(KeyGroup::VirtualLegs))
+    app.add_flag("--adapt-to-ground", o.adapt_to_ground,
+                 "blind adaptation to uneven ground: the body stands parallel to its last footholds and a servo "
+                 "keeps the liftoff speed (sets controller.adapt_to_ground; each gait's level_to_footholds and "
+                 "liftoff_speed_gain say which)");
   app.add_flag("--plan-footholds", o.plan_footholds,
                "with --terrain: the robot is told the terrain and chooses its speed hop by hop so that its feet "
                "land clear of gaps and step edges (controller.foothold_*; the 2D monopod and the biped)");

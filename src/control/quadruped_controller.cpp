@@ -13,6 +13,15 @@
 
 namespace hopsim {
 
+namespace {
+// The added push stays within +-extension_force: the standing legs push
+// between none and twice the thesis's.
+LiftoffSpeedServo liftoff_servo_for(const ControllerSpec& gains) {
+  return LiftoffSpeedServo(gains.liftoff_speed, gains.adapt_to_ground ? gains.liftoff_speed_gain : 0.0,
+                           gains.extension_force);
+}
+}  // namespace
+
 // Vectors of the horizontal plane (velocities, foot placements, hip points)
 // are Vec2; the hip laws stay per hip axis (AxisPair, loops over
 // axis_count_): each axis has its own body angle, sign convention and gains
@@ -26,7 +35,8 @@ QuadrupedController::QuadrupedController(const RobotSpec& spec, const MotionComm
       speed_loop_(spec.controller, spec.sim.step),
       gait_(gait),
       gait_number_(gait_index(gait.name)),
-      axis_count_(spec.dim == 3 ? 2 : 1) {
+      axis_count_(spec.dim == 3 ? 2 : 1),
+      liftoff_servo_(liftoff_servo_for(gains_)) {
   check_gait(gait);
   set_virtual_legs(gait.stance_order[0]);
 }
@@ -105,6 +115,7 @@ std::optional<std::vector<std::vector<int>>> QuadrupedController::regroup(const 
   gait_number_ = gait_index(gait_.name);
   gains_ = *spec_.controller_for_gait(gait_.name);
   speed_loop_.switch_gait(gains_);
+  liftoff_servo_ = liftoff_servo_for(gains_);
   // Lands first: the group whose centre (body frame) the body's roll and
   // pitch rates lift fastest, dz/dt = y roll_rate - x pitch_rate (small
   // angles); the other group's retracted feet clear the ground as its side
@@ -144,6 +155,8 @@ ControllerOutput QuadrupedController::update(const Estimate& e) {
   }
   const VirtualLeg& active = virtual_legs_[machine_.active_leg()];
   const VirtualLeg& resting = virtual_legs_[machine_.resting_leg()];
+  for (int g = 0; g < e.virtual_leg_count; ++g)
+    if (e.virtual_legs[g].edge.liftoff) liftoff_servo_.liftoff(e.velocity.z());
 
   ControllerOutput output;
   output.trace.leg_state = machine_.state_number();
@@ -219,9 +232,11 @@ void QuadrupedController::stand(const Estimate& e, const Frame& f, const Virtual
   // gain k_x5 (k5 v is positive feedback; about x it only adds lateral drift).
   // About y it saturates at pitch_torque_limit: the rate term's answer to a
   // landing impact is a ground force that yaws a group standing off-centre.
+  const BodyTilt tilt = stance_tilt(e);
   AxisPair attitude{};
   attitude[kAxisY] = std::clamp(
-      stance_attitude_torque(e.angles.pitch, e.angle_rates.y(), f.velocity.x(), gains.k3, gains.k4, gains.k5),
+      stance_attitude_torque(e.angles.pitch - tilt.pitch, e.angle_rates.y(), f.velocity.x(), gains.k3, gains.k4,
+                             gains.k5),
       -gains.pitch_torque_limit, gains.pitch_torque_limit);
   if (axis_count_ == 2) {
     // Stiffer about x in the trot after a pace: its rocking dies within 3
@@ -229,7 +244,8 @@ void QuadrupedController::stand(const Estimate& e, const Frame& f, const Virtual
     // 2 of 20 (the full torque on each standing leg is near its limit at 4 ms).
     const double roll_k3 = leaving_pace_ ? gains.k3_roll_after_pace : gains.k3;
     attitude[kAxisX] =
-        stance_attitude_torque(e.angles.roll, e.angle_rates.x(), -f.velocity.y(), roll_k3, gains.k4, gains.kx5);
+        stance_attitude_torque(e.angles.roll - tilt.roll, e.angle_rates.x(), -f.velocity.y(), roll_k3, gains.k4,
+                               gains.kx5);
   }
   std::array<AxisPair, kMaxLegs> torque{};
   std::array<double, kMaxLegs> slider_force{};
@@ -237,7 +253,8 @@ void QuadrupedController::stand(const Estimate& e, const Frame& f, const Virtual
     const LegEstimate& in = e.legs[group.legs[i]];
     torque[i] = attitude;
     slider_force[i] = active_stance_slider_force(in.slider_position, in.slider_velocity, gains.ks,
-                                                 spec_.slider.upper_stop, gains.extension_force);
+                                                 spec_.slider.upper_stop,
+                                                 gains.extension_force + liftoff_servo_.added_push());
     if (gait_.cancel_thrust_moment) {
       const AxisPair feed_forward = thrust_moment_hip_torque(group.centre, slider_force[i]);
       for (int axis = 0; axis < axis_count_; ++axis) torque[i][axis] += feed_forward[axis];
@@ -279,6 +296,13 @@ void QuadrupedController::stand(const Estimate& e, const Frame& f, const Virtual
     c.slider_lower_stop = spec_.slider.middle_stop;
     c.slider_force = slider_force[i];
   }
+}
+
+BodyTilt QuadrupedController::stance_tilt(const Estimate& e) const {
+  if (!gains_.adapt_to_ground || !gains_.level_to_footholds) return {};
+  BodyTilt tilt = ground_parallel_tilt(e.ground_gradient, spec_.dim == 3 ? e.angles.yaw : 0.0);
+  if (axis_count_ == 1) tilt.roll = 0;
+  return tilt;
 }
 
 ControllerOutput QuadrupedController::update_together(const Estimate& e) {

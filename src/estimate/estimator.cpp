@@ -15,7 +15,10 @@ Estimator::Estimator(const RobotSpec& spec, const std::vector<std::vector<int>>&
                  {rad_per_s(spec.estimator.velocity_cutoff_hz), spec.sim.step},
                  {rad_per_s(spec.estimator.velocity_cutoff_hz), spec.sim.step}}},
       acceleration_(velocity_),
-      angle_rate_(velocity_) {
+      angle_rate_(velocity_),
+      hips_(spec.hips),
+      reach_at_zero_(spec.foot_reach(0)),
+      footholds_(spec.dim == 2) {
   const double w = rad_per_s(spec.estimator.velocity_cutoff_hz);
   const double step = spec.sim.step;
   for (int i = 0; i < spec.leg_count(); ++i) {
@@ -66,6 +69,17 @@ void Estimator::set_virtual_legs(const std::vector<std::vector<int>>& virtual_le
   estimate_.virtual_leg_count = static_cast<int>(virtual_legs.size());
 }
 
+Vec3 Estimator::foot_position(const Sensors& sensors, int leg) const {
+  // The hip turns the leg about the body's y, then (3D) about x; the foot's
+  // tip lies the leg's reach down its axis.
+  const AxisPair& hip = sensors.legs[leg].hip_angle;
+  const Vec3 down_the_leg = Eigen::AngleAxisd(hip[kAxisX], Vec3::UnitX()) *
+                            (Eigen::AngleAxisd(hip[kAxisY], Vec3::UnitY()) *
+                             Vec3(0, 0, -(reach_at_zero_ + sensors.legs[leg].slider_position)));
+  const Vec2& hip_offset = hips_[leg];
+  return sensors.body_position + sensors.body_rotation * (Vec3(hip_offset.x(), hip_offset.y(), 0) + down_the_leg);
+}
+
 const Estimate& Estimator::update(const Sensors& sensors) {
   Estimate& e = estimate_;
   e.time = sensors.time;
@@ -93,6 +107,10 @@ const Estimate& Estimator::update(const Sensors& sensors) {
     leg.phase = f.contact.phase();
     f.ground_time.update(leg.edge, sensors.time);
     leg.ground_time = f.ground_time.ground_time();
+    if (leg.edge.touchdown) {
+      footholds_.add(foot_position(sensors, i));
+      e.ground_gradient = footholds_.gradient();
+    }
   }
   // A virtual leg stands when any of its feet does: its touchdown is one event.
   for (int g = 0; g < e.virtual_leg_count; ++g) {

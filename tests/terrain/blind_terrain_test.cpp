@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "ensemble.hpp"
 #include "hopsim/run/run.hpp"
@@ -23,6 +24,7 @@ struct Robot {
   const char* file;
   const char* gait;
   double speed;  // m/s, its running speed (the push and speed studies')
+  bool adapt_to_ground = false;  // --adapt-to-ground (still blind: it knows only its own footholds)
 };
 
 struct Figures {
@@ -34,7 +36,9 @@ struct Figures {
 double duration_for(const Robot& robot) { return 23.0 / robot.speed + 3; }
 
 Figures run_blind(const Robot& robot, const std::string& terrain_file, double scale) {
-  const RobotSpec spec = test::shipped_robot(robot.file, {{"controller.track", "true"}}, robot.gait);
+  std::vector<Override> overrides = {{"controller.track", "true"}};
+  if (robot.adapt_to_ground) overrides.push_back({"controller.adapt_to_ground", "true"});  // a quadruped key
+  const RobotSpec spec = test::shipped_robot(robot.file, overrides, robot.gait);
   const auto terrain = std::make_shared<const Terrain>(
       load_terrain(std::string(HOPSIM_SOURCE_DIR) + "/robots/terrain/" + terrain_file).scaled(scale), spec.dim);
   RunRequest request;
@@ -47,8 +51,8 @@ Figures run_blind(const Robot& robot, const std::string& terrain_file, double sc
   figures.falls = ensemble.falls;
   for (const Summary& s : ensemble.summaries)
     if (!(s.number("fell") > 0) && s.number("speed_x_mean_mps") < 0.5 * robot.speed) ++figures.stalls;
-  std::printf("%s %s on %s x %g: falls %d/%d, stalls %d\n", robot.file, robot.gait, terrain_file.c_str(), scale,
-              figures.falls, kRuns, figures.stalls);
+  std::printf("%s %s%s on %s x %g: falls %d/%d, stalls %d\n", robot.file, robot.gait,
+              robot.adapt_to_ground ? " adapting" : "", terrain_file.c_str(), scale, figures.falls, kRuns, figures.stalls);
   return figures;
 }
 
@@ -88,6 +92,16 @@ TEST(BlindTerrain, Quadruped3DPace) { expect_blind({"quadruped3d.toml", "pace", 
 TEST(BlindTerrain, Quadruped3DBound) { expect_blind({"quadruped3d.toml", "bound", 1.0}, {0, 0, 3, 3, 20}); }
 TEST(BlindTerrain, Quadruped2DTrot) {
   expect_blind({"quadruped2d.toml", "trot", 1.0}, {3, 0, 0, 8, 0}, {3, 0, 20, 2, 2});
+}
+// --adapt-to-ground (control/ground_adaptation.hpp), the trot's: the body
+// parallel to its last footholds and a liftoff speed servo. Falls and stalls
+// on the climb: 3D 19 -> 3, 2D 20 -> 6; the descent: 9 -> 1, 10 -> 4. The
+// 3D step up costs: 6 against 2 (40 runs: 10 against 3; README, Terrain).
+TEST(BlindTerrain, Quadruped3DTrotAdaptingToTheGround) {
+  expect_blind({"quadruped3d.toml", "trot", 1.0, true}, {6, 0, 3, 1, 2});
+}
+TEST(BlindTerrain, Quadruped2DTrotAdaptingToTheGround) {
+  expect_blind({"quadruped2d.toml", "trot", 1.0, true}, {1, 0, 2, 1, 2}, {2, 0, 4, 3, 0});
 }
 TEST(BlindTerrain, Quadruped2DBound) { expect_blind({"quadruped2d.toml", "bound", 1.0}, {0, 0, 2, 1, 6}); }
 

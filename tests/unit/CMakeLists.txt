@@ -4,12 +4,12 @@ hopsim_add_test(unit_core LABELS unit core SOURCES
   core/filters_test.cpp core/euler_angles_test.cpp core/contact_phase_test.cpp core/geometry_test.cpp)
 hopsim_add_test(unit_spec LABELS unit spec SOURCES spec/robot_spec_test.cpp spec/robot_kind_test.cpp spec/gait_test.cpp)
 hopsim_add_test(unit_terrain LABELS unit terrain SOURCES terrain/terrain_test.cpp terrain/terrain_file_test.cpp)
-hopsim_add_test(unit_estimate LABELS unit estimate SOURCES estimate/estimator_test.cpp)
+hopsim_add_test(unit_estimate LABELS unit estimate SOURCES estimate/estimator_test.cpp estimate/foothold_plane_test.cpp)
 hopsim_add_test(unit_control LABELS unit control SOURCES
   control/raibert_laws_test.cpp control/leg_state_machine_test.cpp control/virtual_leg_test.cpp
   control/monopod_controller_test.cpp control/biped_controller_test.cpp control/quadruped_controller_test.cpp
   control/controller_test.cpp control/speed_loop_test.cpp control/command_guidance_test.cpp control/foothold_planner_test.cpp
-  control/foothold_guide_test.cpp control/pronk_laws_test.cpp)
+  control/foothold_guide_test.cpp control/pronk_laws_test.cpp control/ground_adaptation_test.cpp)
 hopsim_add_test(unit_model LABELS unit model SOURCES model/ode_runtime_test.cpp model/model_bodies_test.cpp
   model/model_test.cpp)
 hopsim_add_test(unit_run LABELS unit run SOURCES run/simulation_test.cpp run/summary_test.cpp run/robot_scene_test.cpp

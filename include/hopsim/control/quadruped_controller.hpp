@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "hopsim/control/controller.hpp"
+#include "hopsim/control/ground_adaptation.hpp"
 #include "hopsim/control/leg_state_machine.hpp"
 #include "hopsim/control/speed_loop.hpp"
 #include "hopsim/spec/gait.hpp"
@@ -84,6 +85,9 @@ class QuadrupedController final : public Controller {
   AxisPair legs_world_angle(const Estimate& e, const VirtualLeg& group) const;
   // The flight servo (eq. 2.3) of one leg to hip angles, on each hip axis; the targets go to the trace.
   void servo_leg(const LegEstimate& in, const AxisPair& target, LegCommand& out, LegTrace& trace) const;
+  // The attitude the stance servo holds: level (the thesis), or with
+  // --adapt-to-ground and the gait's level_to_footholds parallel to the footholds' plane.
+  BodyTilt stance_tilt(const Estimate& e) const;
   // The mean hip angles (per hip axis) of the given legs.
   AxisPair mean_hip_angle(const Estimate& e, std::span<const int> legs) const;
 
@@ -109,6 +113,8 @@ class QuadrupedController final : public Controller {
   // (after a switch: the group landing first, then the other); a gait of
   // one group uses leg 0 alone.
   std::array<VirtualLeg, 2> virtual_legs_;
+  // --adapt-to-ground: the push the liftoff speed servo adds (restarts at a gait switch).
+  LiftoffSpeedServo liftoff_servo_;
 };
 
 }  // namespace hopsim

@@ -60,6 +60,7 @@ struct Estimate {
   double time = 0;          // s
   Vec3 position = Vec3::Zero();      // m, body centre
   double ground_height = 0;          // m, the ground's height under it (Sensors); no controller reads it
+  Vec2 ground_gradient = Vec2::Zero();  // dz/dx, dz/dy of the plane through the last footholds (estimate/foothold_plane)
   Vec3 velocity = Vec3::Zero();      // m/s, filtered derivative of position
   Vec3 acceleration = Vec3::Zero();  // m/s^2, filtered derivative of velocity
   EulerAngles angles;       // rad; yaw unwrapped

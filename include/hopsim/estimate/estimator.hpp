@@ -1,11 +1,13 @@
 // Sensors -> Estimate: one filter bank per run. Besides each leg's filtered
 // phase it estimates the virtual legs it is told of (groups of legs that
-// stand together): their phases, edges and ground times.
+// stand together): their phases, edges and ground times; and the slope of
+// the ground its feet last landed on.
 #pragma once
 
 #include <vector>
 
 #include "hopsim/core/filters.hpp"
+#include "hopsim/estimate/foothold_plane.hpp"
 #include "hopsim/spec/robot_spec.hpp"
 #include "hopsim/core/signals.hpp"
 
@@ -37,6 +39,7 @@ class Estimator {
     GroundTimeMeter ground_time;
   };
   void set_virtual_legs(const std::vector<std::vector<int>>& virtual_legs, bool from_legs);
+  Vec3 foot_position(const Sensors& sensors, int leg) const;  // m, world frame, the foot's tip
 
   std::array<DifferentiatingFilter, 3> velocity_;
   std::array<DifferentiatingFilter, 3> acceleration_;
@@ -45,6 +48,9 @@ class Estimator {
   std::vector<LegFilters> legs_;
   std::vector<VirtualLegMeters> virtual_legs_;
   double initial_ground_time_;
+  std::vector<Vec2> hips_;    // m, each hip from the body centre
+  double reach_at_zero_ = 0;  // m, hip to foot tip with the slider at 0 (RobotSpec::foot_reach)
+  FootholdPlane footholds_;
   Estimate estimate_;
 };
 

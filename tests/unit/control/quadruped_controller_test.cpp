@@ -337,6 +337,86 @@ TEST(GaitSwitch, TheTrotAfterAPaceHoldsTheRollStiffer) {
   // The next switch (to the bound) ends it: tested by the transitions' ensembles.
 }
 
+// --adapt-to-ground (control/ground_adaptation.hpp): the trot standing on
+// its first pair, on footholds of a 5 degree climb ahead.
+struct OnAClimb {
+  static constexpr double kSlope = 0.0875;  // tan(5 deg)
+  const Gait& trot = gait_named("trot");
+  Estimate standing(const RobotSpec& spec, double pitch) const {
+    Estimate e = airborne(spec, trot);
+    land(e, trot, 0);
+    e.ground_gradient = {kSlope, 0.0};
+    e.angles.pitch = pitch;
+    for (int leg : trot.groups[0]) e.legs[leg].slider_velocity = 0.1;  // extending
+    return e;
+  }
+  static RobotSpec adapting(bool level, double gain) {
+    return test::shipped_robot("quadruped3d.toml",
+                               {{"controller.adapt_to_ground", "true"},
+                                {"controller.level_to_footholds", level ? "true" : "false"},
+                                {"controller.liftoff_speed", "1.25"},
+                                {"controller.liftoff_speed_gain", std::to_string(gain)}});
+  }
+};
+
+TEST(GroundAdaptation, TheThesisBodyHoldsLevelWhateverTheFootholds) {
+  OnAClimb climb;
+  const RobotSpec spec = test::shipped_robot("quadruped3d.toml", {{"controller.level_to_footholds", "true"}});
+  ASSERT_FALSE(spec.controller.adapt_to_ground);
+  QuadrupedController controller(spec, MotionCommand{}, climb.trot);
+  Estimate level = climb.standing(spec, 0.0);
+  const ControllerOutput on_climb = controller.update(level);
+  level.ground_gradient = Vec2::Zero();
+  QuadrupedController on_flat(spec, MotionCommand{}, climb.trot);
+  const ControllerOutput flat = on_flat.update(level);
+  for (int leg : climb.trot.groups[0])
+    EXPECT_EQ(on_climb.command.legs[leg].hip_torque, flat.command.legs[leg].hip_torque) << "leg " << leg;
+}
+
+TEST(GroundAdaptation, TheStanceServoHoldsTheBodyParallelToTheFootholds) {
+  OnAClimb climb;
+  const RobotSpec spec = OnAClimb::adapting(true, 0);
+  // Pitched nose up by the climb's angle, the body is where the servo wants it:
+  // it gets the torque a level body gets on level ground.
+  QuadrupedController climbing(spec, MotionCommand{}, climb.trot);
+  const ControllerOutput parallel = climbing.update(climb.standing(spec, -std::atan(OnAClimb::kSlope)));
+  Estimate level = climb.standing(spec, 0.0);
+  level.ground_gradient = Vec2::Zero();
+  QuadrupedController on_flat(spec, MotionCommand{}, climb.trot);
+  const ControllerOutput flat = on_flat.update(level);
+  for (int leg : climb.trot.groups[0]) {
+    EXPECT_NEAR(parallel.command.legs[leg].hip_torque[kAxisY], flat.command.legs[leg].hip_torque[kAxisY], 1e-9)
+        << "leg " << leg;
+    EXPECT_NEAR(parallel.command.legs[leg].hip_torque[kAxisX], flat.command.legs[leg].hip_torque[kAxisX], 1e-9)
+        << "leg " << leg;
+  }
+  // A level body on the climb is pitched nose down from it: the servo lifts the nose by k3 times the angle.
+  QuadrupedController level_on_climb(spec, MotionCommand{}, climb.trot);
+  const ControllerOutput lift = level_on_climb.update(climb.standing(spec, 0.0));
+  for (int leg : climb.trot.groups[0])
+    EXPECT_NEAR(lift.command.legs[leg].hip_torque[kAxisY] - flat.command.legs[leg].hip_torque[kAxisY],
+                spec.controller.k3 * std::atan(OnAClimb::kSlope), 1e-9)
+        << "leg " << leg;
+}
+
+TEST(GroundAdaptation, ALowLiftoffMakesTheNextStancePushHarder) {
+  OnAClimb climb;
+  const RobotSpec spec = OnAClimb::adapting(false, 300);
+  const RobotSpec thesis_spec = test::shipped_robot("quadruped3d.toml");  // the controller keeps a reference
+  QuadrupedController servoed(spec, MotionCommand{}, climb.trot), thesis(thesis_spec, MotionCommand{}, climb.trot);
+  // A liftoff at 1.05 m/s, 0.2 short of the target.
+  Estimate lifting = airborne(spec, climb.trot);
+  lifting.velocity.z() = 1.05;
+  lifting.virtual_legs[1].edge.liftoff = true;
+  servoed.update(lifting);
+  thesis.update(lifting);
+  const Estimate e = climb.standing(spec, 0.0);
+  const ControllerOutput pushed = servoed.update(e), fixed = thesis.update(e);
+  for (int leg : climb.trot.groups[0])
+    EXPECT_NEAR(pushed.command.legs[leg].slider_force - fixed.command.legs[leg].slider_force, 300 * 0.2, 1e-9)
+        << "leg " << leg;
+}
+
 // The pronk (control/pronk_laws.hpp): one group of every leg, no leg-state machine.
 struct Pronking {
   RobotSpec spec = test::shipped_robot("quadruped3d.toml", {}, "pronk");

@@ -202,5 +202,38 @@ TEST(Estimator, RefusesAVirtualLegOfALegTheRobotHasNot) {
   EXPECT_NO_THROW((Estimator{spec, {}}));
 }
 
+TEST(Estimator, TheGroundGradientIsTheSlopeTheFeetLandedOn) {
+  // A body 0.55 m above a 5 degree climb, pitched 0.05 rad and its legs
+  // swung: each foot's reach set so that its tip lands on the ground.
+  const RobotSpec spec = test::shipped_robot("quadruped3d.toml");
+  Estimator estimator(spec, virtual_leg_groups(spec.gait, spec.leg_count()));
+  const double slope = std::tan(5 * std::numbers::pi / 180), pitch = 0.05, hip_angle = -0.1;
+  const Rotation rotation = Eigen::AngleAxisd(pitch, Vec3::UnitY()).toRotationMatrix();
+  const Vec3 leg_axis = Eigen::AngleAxisd(hip_angle, Vec3::UnitY()) * Vec3(0, 0, -1);
+  Estimate e;
+  for (int stride = 0; stride < 3; ++stride) {
+    Sensors s;
+    s.leg_count = spec.leg_count();
+    s.body_position = {3.0 + 0.5 * stride, 0.0, 0.55 + slope * (3.0 + 0.5 * stride)};
+    s.body_rotation = rotation;
+    for (int leg = 0; leg < spec.leg_count(); ++leg) {
+      s.legs[leg].hip_angle = {hip_angle, 0.0};
+      const Vec3 hip = s.body_position + rotation * Vec3(spec.hips[leg].x(), spec.hips[leg].y(), 0);
+      const Vec3 axis = rotation * leg_axis;
+      // The tip hip + reach * axis lies on z = slope x: solve for the reach.
+      const double reach = (slope * hip.x() - hip.z()) / (axis.z() - slope * axis.x());
+      s.legs[leg].slider_position = reach - spec.foot_reach(0);
+    }
+    for (int n = 0; n < 100; ++n) {  // down for 50 steps, then up
+      s.time = (stride * 100 + n) * spec.sim.step;
+      for (int leg = 0; leg < spec.leg_count(); ++leg) s.legs[leg].foot_contact = n < 50;
+      e = estimator.update(s);
+    }
+  }
+  // Within the ridge prior's pull toward level (foothold_plane_test).
+  EXPECT_NEAR(e.ground_gradient.x(), slope, 0.006);
+  EXPECT_NEAR(e.ground_gradient.y(), 0.0, 1e-6);
+}
+
 }  // namespace
 }  // namespace hopsim
