@@ -518,11 +518,11 @@ int run_robot_program(const std::string& name, int argc, char** argv) {
   app.add_option("--terrain", o.terrain_path,
                  "run on this ground instead of the flat plane: FILE.toml with [[step]], [[slope]], [[gap]], "
                  "[[stairs]], [rough] (metres and degrees); the robot is blind to it unless --plan-footholds");
-  if (kind.key_groups & static_cast<KeyGroups>(KeyGroup::VirtualLegs))
+  if (kind.key_groups & static_cast<KeyGroups>(KeyGroup::AlternatingLegs))
     app.add_flag("--adapt-to-ground", o.adapt_to_ground,
-                 "blind adaptation to uneven ground: the body stands parallel to its last footholds and a servo "
-                 "keeps the liftoff speed (sets controller.adapt_to_ground; each gait's level_to_footholds and "
-                 "liftoff_speed_gain say which)");
+                 "blind adaptation to uneven ground: a servo keeps the liftoff speed and (quadruped) the body "
+                 "stands parallel to its last footholds (sets controller.adapt_to_ground; controller.liftoff_speed_gain "
+                 "and each gait's level_to_footholds say which)");
   app.add_flag("--plan-footholds", o.plan_footholds,
                "with --terrain: the robot is told the terrain and chooses its speed hop by hop so that its feet "
                "land clear of gaps and step edges (controller.foothold_*; the 2D monopod and the biped)");

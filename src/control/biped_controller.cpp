@@ -7,7 +7,10 @@
 namespace hopsim {
 
 BipedController::BipedController(const RobotSpec& spec, const MotionCommand& command)
-    : spec_(spec), command_(command), speed_loop_(spec.controller, spec.sim.step) {}
+    : spec_(spec),
+      command_(command),
+      speed_loop_(spec.controller, spec.sim.step),
+      liftoff_servo_(liftoff_speed_servo_for(spec.controller)) {}
 
 ControllerOutput BipedController::update(const Estimate& e) {
   const ControllerSpec& gains = spec_.controller;
@@ -16,6 +19,8 @@ ControllerOutput BipedController::update(const Estimate& e) {
   const int active = legs_.active_leg(), resting = legs_.resting_leg();
   const LegEstimate& a = e.legs[active];
   const LegEstimate& r = e.legs[resting];
+  for (int leg = 0; leg < 2; ++leg)
+    if (e.legs[leg].edge.liftoff) liftoff_servo_.liftoff(e.velocity[2]);
 
   ControllerOutput output;
   ControllerTrace& trace = output.trace;
@@ -30,7 +35,7 @@ ControllerOutput BipedController::update(const Estimate& e) {
     // resting foot to reach the ground.
     out.slider_lower_stop = slider.middle_stop;
     out.slider_force = active_stance_slider_force(a.slider_position, a.slider_velocity, gains.ks,
-                                                  slider.upper_stop, gains.extension_force);
+                                                  slider.upper_stop, gains.extension_force + liftoff_servo_.added_push());
     trace.legs[active].hip_angle_desired[kAxisY] = a.hip_angle[kAxisY];
     out.hip_torque[kAxisY] =
         stance_attitude_torque(e.angles.pitch, e.angle_rates[1], v, gains.k3, gains.k4, gains.k5);

@@ -10,7 +10,13 @@ BodyTilt ground_parallel_tilt(const Vec2& ground_gradient, double yaw) {
   return {std::atan(in_heading_frame.y()), -std::atan(in_heading_frame.x())};
 }
 
+LiftoffSpeedServo liftoff_speed_servo_for(const ControllerSpec& gains) {
+  return LiftoffSpeedServo(gains.liftoff_speed, gains.adapt_to_ground ? gains.liftoff_speed_gain : 0.0,
+                           gains.extension_force);
+}
+
 void LiftoffSpeedServo::liftoff(double vertical_speed) {
+  if (gain_ == 0) return;  // off: the thesis's push, exactly
   added_push_ = std::clamp(added_push_ + gain_ * (target_ - vertical_speed), -limit_, limit_);
 }
 

@@ -13,15 +13,6 @@
 
 namespace hopsim {
 
-namespace {
-// The added push stays within +-extension_force: the standing legs push
-// between none and twice the thesis's.
-LiftoffSpeedServo liftoff_servo_for(const ControllerSpec& gains) {
-  return LiftoffSpeedServo(gains.liftoff_speed, gains.adapt_to_ground ? gains.liftoff_speed_gain : 0.0,
-                           gains.extension_force);
-}
-}  // namespace
-
 // Vectors of the horizontal plane (velocities, foot placements, hip points)
 // are Vec2; the hip laws stay per hip axis (AxisPair, loops over
 // axis_count_): each axis has its own body angle, sign convention and gains
@@ -36,7 +27,7 @@ QuadrupedController::QuadrupedController(const RobotSpec& spec, const MotionComm
       gait_(gait),
       gait_number_(gait_index(gait.name)),
       axis_count_(spec.dim == 3 ? 2 : 1),
-      liftoff_servo_(liftoff_servo_for(gains_)) {
+      liftoff_servo_(liftoff_speed_servo_for(gains_)) {
   check_gait(gait);
   set_virtual_legs(gait.stance_order[0]);
 }
@@ -115,7 +106,7 @@ std::optional<std::vector<std::vector<int>>> QuadrupedController::regroup(const 
   gait_number_ = gait_index(gait_.name);
   gains_ = *spec_.controller_for_gait(gait_.name);
   speed_loop_.switch_gait(gains_);
-  liftoff_servo_ = liftoff_servo_for(gains_);
+  liftoff_servo_ = liftoff_speed_servo_for(gains_);
   // Lands first: the group whose centre (body frame) the body's roll and
   // pitch rates lift fastest, dz/dt = y roll_rate - x pitch_rate (small
   // angles); the other group's retracted feet clear the ground as its side

@@ -56,8 +56,8 @@ TEST_F(BadInput, EveryRobotProgramRejectsBadOptions) {
                   "--plan-footholds: only the planar robots with one flight at a time", "quadruped");
   expect_rejected("--dim 3 --plan-footholds --terrain " + test::robot_path("terrain/gaps_30cm.toml"),
                   "--plan-footholds: only the planar robots", "monopod");
-  // Blind ground adaptation: the quadruped's (the hoppers and the biped climb as they are).
-  expect_rejected("--adapt-to-ground", "--adapt-to-ground", "biped");
+  // Blind ground adaptation: the biped's and the quadruped's (the hoppers meet the targets as they are).
+  expect_rejected("--adapt-to-ground", "--adapt-to-ground", "monopod");
   expect_rejected("--set controller.liftoff_speed_gain=-1", "controller.liftoff_speed_gain", "quadruped");
   expect_rejected("--gait gallop", "--gait", "quadruped");
   expect_rejected("--dim 2 --gait pace", "same as --gait trot", "quadruped");

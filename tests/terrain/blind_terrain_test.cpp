@@ -80,6 +80,9 @@ TEST(BlindTerrain, Monopod2D) { expect_blind({"monopod2d.toml", "", 0.5}, {0, 0,
 TEST(BlindTerrain, Monopod3D) { expect_blind({"monopod3d.toml", "", 0.5}, {0, 0, 0, 0, 0}); }
 // The biped: 2 of 20 fall on the rough ground (pitched over).
 TEST(BlindTerrain, Biped) { expect_blind({"biped.toml", "", 1.0}, {0, 0, 0, 0, 2}); }
+// With --adapt-to-ground its liftoff speed servo keeps the hop on rough ground
+// (120 runs: 1 fall against 7; README, Terrain), and nothing else falls.
+TEST(BlindTerrain, BipedAdaptingToTheGround) { expect_blind({"biped.toml", "", 1.0, true}, {0, 0, 0, 0, 0}); }
 // The quadruped's gaits fall short: the 3D trot and pace climb the slope
 // badly (16 and 20 of 20), the pace trips on the step up (15), the 3D bound
 // falls on rough ground (20), the 2D trot stops on the climb (20 stalls:

@@ -9,6 +9,7 @@
 
 #include "hopsim/control/controller.hpp"
 #include "hopsim/control/foothold_guide.hpp"
+#include "hopsim/control/ground_adaptation.hpp"
 #include "hopsim/control/speed_loop.hpp"
 #include "hopsim/control/leg_state_machine.hpp"
 
@@ -29,6 +30,7 @@ class BipedController final : public Controller {
   SpeedLoop speed_loop_;
   LegStateMachine legs_;
   std::optional<FootholdGuide> footholds_;
+  LiftoffSpeedServo liftoff_servo_;  // --adapt-to-ground: the push it adds to the stance leg's
 };
 
 }  // namespace hopsim

@@ -1,10 +1,11 @@
-// Blind adaptation to uneven ground (quadruped; --adapt-to-ground): the
+// Blind adaptation to uneven ground (--adapt-to-ground): the
 // robot knows nothing of the terrain but where its own feet landed
 // (estimate/foothold_plane) and how fast its body left the ground. Off in
 // the thesis, whose body holds level and whose thrust is fixed.
 #pragma once
 
 #include "hopsim/core/geometry.hpp"
+#include "hopsim/spec/robot_spec.hpp"
 
 namespace hopsim {
 
@@ -36,5 +37,10 @@ class LiftoffSpeedServo {
   double target_, gain_, limit_;
   double added_push_ = 0;
 };
+
+// The servo of a gait's controller values: no gain without
+// controller.adapt_to_ground, and the push stays within +-extension_force
+// (the standing legs push between none and twice the thesis's).
+LiftoffSpeedServo liftoff_speed_servo_for(const ControllerSpec& gains);
 
 }  // namespace hopsim

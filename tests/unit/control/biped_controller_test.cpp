@@ -32,5 +32,26 @@ TEST(BipedController, TheTraceCarriesTheLegStateAndTheRestingLegsMirroredTarget)
   EXPECT_DOUBLE_EQ(out.command.legs[0].slider_lower_stop, spec.slider.middle_stop);
 }
 
+TEST(BipedController, WithAdaptToGroundALowLiftoffMakesTheNextStancePushHarder) {
+  // controller.adapt_to_ground (control/ground_adaptation.hpp): the liftoff speed servo.
+  const RobotSpec thesis_spec = test::shipped_robot("biped.toml");
+  const RobotSpec adapting_spec = test::shipped_robot("biped.toml", {{"controller.adapt_to_ground", "true"}});
+  ASSERT_GT(adapting_spec.controller.liftoff_speed_gain, 0);
+  BipedController thesis(thesis_spec, MotionCommand{}), adapting(adapting_spec, MotionCommand{});
+  Estimate lifting;  // leg 2 leaves the ground 0.2 m/s slower than on level ground
+  lifting.leg_count = 2;
+  lifting.velocity.z() = adapting_spec.controller.liftoff_speed - 0.2;
+  lifting.legs[1].edge.liftoff = true;
+  thesis.update(lifting);
+  adapting.update(lifting);
+  Estimate standing;  // leg 1 lands and extends
+  standing.leg_count = 2;
+  standing.legs[0].phase = Phase::Ground;
+  standing.legs[0].slider_velocity = 0.1;
+  const ControllerOutput pushed = adapting.update(standing), fixed = thesis.update(standing);
+  EXPECT_NEAR(pushed.command.legs[0].slider_force - fixed.command.legs[0].slider_force,
+              adapting_spec.controller.liftoff_speed_gain * 0.2, 1e-9);
+}
+
 }  // namespace
 }  // namespace hopsim
