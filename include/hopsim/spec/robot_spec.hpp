@@ -81,9 +81,9 @@ struct ControllerSpec {
   // Terrain-aware placement (--plan-footholds; control/foothold_planner.hpp).
   double foothold_margin = 0;        // m, a foot lands at least this far from a gap or a step's edge
   double foothold_speed_offset = 0;  // m/s, most the planner changes one hop's speed by
-  // Blind adaptation to uneven ground (quadruped; control/ground_adaptation.hpp; off in the thesis).
-  bool adapt_to_ground = false;     // on: --adapt-to-ground; each gait's two keys below say what it does
-  bool level_to_footholds = false;  // the stance servo holds the body parallel to the last footholds' plane
+  // Blind adaptation to uneven ground (biped, quadruped; control/ground_adaptation.hpp; off in the thesis).
+  bool adapt_to_ground = false;     // on: --adapt-to-ground; the keys below (per gait) say what it does
+  bool level_to_footholds = false;  // quadruped: the stance servo holds the body parallel to the last footholds' plane
   double liftoff_speed = 0;         // m/s, the liftoff speed servo's target (the gait's on level ground)
   double liftoff_speed_gain = 0;    // N per m/s, per liftoff (0: no servo)
 
