@@ -169,6 +169,23 @@ class WindowCli : public ProgramCli {
     return {};
   }
 
+  // Pauses the running program; the simulated time it paused at.
+  double pause() {
+    key("ctrl+p");
+    return std::stod(wait_for_line("paused at t = ", " s", pauses_++));
+  }
+
+  // Lets a paused program run until its simulated time reaches `t`, then
+  // pauses it again. Polled by pausing: a fixed wall-time sleep once logged
+  // no step at all on a loaded machine.
+  void run_on_until(double t) {
+    for (double paused_at = -1; paused_at < t && pauses_ < 200;) {
+      key("ctrl+p");  // resume
+      std::this_thread::sleep_for(100ms);
+      paused_at = pause();
+    }
+  }
+
   Screenshot screenshot() {
     const fs::path shot = dir_ / "shot.ppm";
     x_command("import -depth 8 -window root ppm:'" + shot.string() + "'");
@@ -215,6 +232,7 @@ class WindowCli : public ProgramCli {
   }
 
   std::string display_;
+  int pauses_ = 0;  // "paused at" lines the program has printed
   std::string window_id_;
   pid_t xvfb_pid_ = 0;
   pid_t program_pid_ = 0;
@@ -461,9 +479,10 @@ TEST_F(WindowCli, ArrowKeysAndTChangeTheCommandTheRunFollows) {
   key("Down");
   EXPECT_EQ(wait_for_line("speed command ", " m/s", 2), "0.9");
   key("Left");  // a planar robot has no heading: nothing happens
+  const double tracking_from = pause();
   key("t");
   EXPECT_EQ(wait_for_line("tracking "), "on");
-  std::this_thread::sleep_for(300ms);
+  run_on_until(tracking_from + 0.1);
   key("ctrl+x");
   ASSERT_EQ(wait_exit(), 0) << slurp(dir_ / "err.txt");
   EXPECT_EQ(slurp(dir_ / "out.txt").find("heading "), std::string::npos);
@@ -488,9 +507,10 @@ TEST_F(WindowCli, PPushesTheRobotAndTheLogShowsTheForce) {
   start_xvfb(320, 240);
   start_program({"--window", "--size", "320x240", "--duration", "600", "--csv", "window.csv"});
   // The 2D monopod, 13.7 kg: 0.2 N s per kg over 0.1 s, forward.
+  const double pushed_from = pause();
   key("p");
   EXPECT_EQ(wait_for_line("push ", " N s forward"), "2.74");
-  std::this_thread::sleep_for(300ms);
+  run_on_until(pushed_from + 0.2);
   key("ctrl+x");
   ASSERT_EQ(wait_exit(), 0) << slurp(dir_ / "err.txt");
   const std::vector<double> force = column_of(slurp(dir_ / "window.csv"), "push_fx");
@@ -515,7 +535,7 @@ TEST_F(WindowCli, GaitKeysSwitchTheQuadrupedsGaitAndTheLogShowsIt) {
   std::this_thread::sleep_for(500ms);  // a few hops of trot first
   key("3");
   EXPECT_EQ(wait_for_line("gait ", " at the next liftoff"), "bound");
-  std::this_thread::sleep_for(1500ms);
+  run_on_until(pause() + 1.0);  // a few strides: the switch comes at the next liftoff
   key("ctrl+x");
   ASSERT_EQ(wait_exit(), 0) << slurp(dir_ / "err.txt");
   expect_one_switch(column_of(slurp(dir_ / "window.csv"), "gait"), 0, 2);  // trot, then bound
@@ -549,7 +569,7 @@ TEST_F(WindowCli, KeyFourSwitchesToThePronkAtItsLimit) {
   EXPECT_EQ(wait_for_line("speed command ", " m/s"), "1.3");
   key("Up");
   EXPECT_EQ(wait_for_line("speed command ", " m/s", 1), "1.3") << "the pronk's limit holds";
-  std::this_thread::sleep_for(1500ms);
+  run_on_until(pause() + 1.0);  // a few strides: the switch comes at the next liftoff
   key("ctrl+x");
   ASSERT_EQ(wait_exit(), 0) << slurp(dir_ / "err.txt");
   expect_one_switch(column_of(slurp(dir_ / "window.csv"), "gait"), 0, 3);  // trot, then pronk
