@@ -172,6 +172,9 @@ QuadrupedController::Frame QuadrupedController::frame(const Estimate& e, Control
   f.max_angle = spec_.leg.angle_limit_deg * std::numbers::pi / 180;
   f.heading_desired = targets.frame.heading;
   f.turn_rate_desired = targets.frame.turn_rate;
+  const bool steering = f.heading_desired != 0 || f.turn_rate_desired != 0 || command_.mode == MotionCommand::Mode::Path;
+  f.yaw_kp = steering ? gains_.steer_yaw_kp : gains_.yaw_kp;
+  f.yaw_kd = steering ? gains_.steer_yaw_kd : gains_.yaw_kd;
   return f;
 }
 
@@ -258,7 +261,7 @@ void QuadrupedController::stand(const Estimate& e, const Frame& f, const Virtual
     // (the feed-forward bound needs; zero for a trot pair, centred on the body).
     // The body turns to the commanded heading at its turn rate (0 and 0: the thesis's yaw hold).
     const double moment = yaw_servo_moment(e.angles.yaw - f.heading_desired, e.angle_rates.z() - f.turn_rate_desired,
-                                           gains.yaw_kp, gains.yaw_kd) -
+                                           f.yaw_kp, f.yaw_kd) -
                           yaw_moment_of_hip_torques({group.hips.data(), n}, {torque.data(), n}, r);
     const std::array<AxisPair, kMaxLegs> couple = yaw_couple_hip_torques(moment, {group.hip_offsets.data(), n}, r);
     for (size_t i = 0; i < n; ++i)
@@ -379,7 +382,7 @@ void QuadrupedController::stand_together(const Estimate& e, const Frame& f, cons
   std::array<AxisPair, kMaxLegs> couple{};
   if (axis_count_ == 2) {
     const double moment = yaw_servo_moment(e.angles.yaw - f.heading_desired, e.angle_rates.z() - f.turn_rate_desired,
-                                           gains.yaw_kp, gains.yaw_kd);
+                                           f.yaw_kp, f.yaw_kd);
     couple = yaw_couple_hip_torques(moment, {group.hip_offsets.data(), n}, spec_.placement_radius());
   }
   for (size_t i = 0; i < n; ++i) {

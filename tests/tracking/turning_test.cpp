@@ -1,7 +1,9 @@
 // Turning (issue 12 item 3) as ensembles of 10 perturbed runs of 30 s at
 // 1.0 m/s (the 3D monopod at its top speed, 0.9), tracking mode. Measured
 // (README, Driving): the trot ends within 1.1 deg of a 90 deg heading and
-// turns at 29.9-30.1 deg/s told 30; the monopod's direction of travel is
+// turns at 29.9-30.1 deg/s told 30; the pace, steering with its stiffer yaw
+// gains, ends within 4.2 deg of the heading and 4.3 deg of the turning one
+// (20 runs; 10 runs here); the monopod's direction of travel is
 // within 0.1 deg of a 135 deg heading and 2.2 deg of one turning at 30
 // deg/s. The bands are the issue's targets (5 deg, 10 % of the rate).
 #include <gtest/gtest.h>
@@ -59,20 +61,26 @@ void expect_turns(const std::string& file, const std::string& gait, double speed
   for (size_t i = 0; i < watchers.size(); ++i) check(watchers[i], request.command, static_cast<int>(i + 1));
 }
 
-TEST(Turning, TheTrotEndsOnItsHeading) {
-  expect_turns("quadruped3d.toml", "trot", 1.0, {90, 0}, [](const HeadingWatcher& w, const MotionCommand& c, int seed) {
+void expect_ends_on_its_heading(const std::string& gait) {
+  expect_turns("quadruped3d.toml", gait, 1.0, {90, 0}, [](const HeadingWatcher& w, const MotionCommand& c, int seed) {
     EXPECT_NEAR(wrapped(w.yaw_end - c.heading_at(w.t_end)), 0, 5 * kDeg) << "seed " << seed;
     EXPECT_NEAR(wrapped(w.travel_direction() - c.heading), 0, 5 * kDeg) << "seed " << seed;
   });
 }
 
-TEST(Turning, TheTrotFollowsATurnRate) {
-  expect_turns("quadruped3d.toml", "trot", 1.0, {0, 30}, [](const HeadingWatcher& w, const MotionCommand& c, int seed) {
+void expect_follows_a_turn_rate(const std::string& gait) {
+  expect_turns("quadruped3d.toml", gait, 1.0, {0, 30}, [](const HeadingWatcher& w, const MotionCommand& c, int seed) {
     const double rate = (w.yaw_end - w.yaw_mid) / (w.t_end - w.t_mid);  // yaw is unwrapped
     EXPECT_NEAR(rate, c.turn_rate, 0.1 * c.turn_rate) << "seed " << seed;
     EXPECT_NEAR(wrapped(w.yaw_end - c.heading_at(w.t_end)), 0, 5 * kDeg) << "seed " << seed;
   });
 }
+
+TEST(Turning, TheTrotEndsOnItsHeading) { expect_ends_on_its_heading("trot"); }
+TEST(Turning, TheTrotFollowsATurnRate) { expect_follows_a_turn_rate("trot"); }
+// The pace steers with its stiffer steering gains (controller.steer_yaw_kp).
+TEST(Turning, ThePaceEndsOnItsHeading) { expect_ends_on_its_heading("pace"); }
+TEST(Turning, ThePaceFollowsATurnRate) { expect_follows_a_turn_rate("pace"); }
 
 // The monopod servoes no yaw: its body spins as it will, its direction of travel follows.
 TEST(Turning, TheMonopodSteersItsDirectionOfTravel) {

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <numbers>
+
 #include <cmath>
 #include <memory>
 #include <optional>
@@ -205,6 +207,40 @@ TEST(QuadrupedController, AGroupOfThreeStandsOnAPureYawCouple) {
   // The lone leg rests, retracted.
   EXPECT_EQ(c.legs[2].slider_force, spec.controller.retraction_force);
   EXPECT_EQ(c.legs[2].slider_lower_stop, spec.slider.lower_stop);
+}
+
+TEST(QuadrupedController, TheStanceYawServoSteersWithItsSteeringGains) {
+  // The pace steers stiffer than it holds the thesis's heading 0
+  // (robots/quadruped3d.toml). The body level and at rest, as above: the
+  // servo's moment is the stance hips' whole yaw moment.
+  const RobotSpec spec = test::shipped_robot("quadruped3d.toml", {}, "pace");
+  const ControllerSpec& gains = spec.controller;
+  ASSERT_GT(gains.steer_yaw_kp, gains.yaw_kp);
+  const Gait gait{"three and one", {{0, 1, 3}, {2}}, {0, 1}};
+  MotionCommand steering;
+  steering.heading = 0.5;
+  for (const bool steers : {false, true}) {
+    QuadrupedController controller(spec, steers ? steering : MotionCommand{}, gait);
+    Estimate e = airborne(spec, gait);
+    e.angles.yaw = 0.1;
+    e.angle_rates.z() = -0.2;
+    land(e, gait, 0);
+    const ControllerOutput out = controller.update(e);
+    ASSERT_EQ(out.trace.leg_state, 2);
+    std::array<Vec2, 3> hips;
+    std::array<AxisPair, 3> torques;
+    for (size_t i = 0; i < 3; ++i) {
+      hips[i] = spec.hips[gait.groups[0][i]];
+      torques[i] = out.command.legs[gait.groups[0][i]].hip_torque;
+    }
+    // Steering, the frame has turned one step toward the heading at the turn-rate limit.
+    const double heading = out.trace.heading_desired;
+    const double turn_rate = steers ? gains.turn_rate_limit_deg_s * std::numbers::pi / 180 : 0;
+    EXPECT_EQ(heading != 0, steers);
+    const double servo = steers ? yaw_servo_moment(0.1 - heading, -0.2 - turn_rate, gains.steer_yaw_kp, gains.steer_yaw_kd)
+                                : yaw_servo_moment(0.1, -0.2, gains.yaw_kp, gains.yaw_kd);
+    EXPECT_NEAR(yaw_moment_of_hip_torques(hips, torques, spec.placement_radius()), servo, 1e-9) << "steering " << steers;
+  }
 }
 
 // Gait switches (issue 13): asked for at any time, made at the next liftoff.
