@@ -16,6 +16,12 @@ Vec2 ramp_toward(const Vec2& from, const Vec2& to, double max_change) {
   return length <= max_change ? to : Vec2(from + change * (max_change / length));
 }
 
+Vec2 ramp_command(const Vec2& from, const Vec2& to, double acceleration, double deceleration, double step) {
+  const Vec2 slowing = ramp_toward(from, to, deceleration * step);
+  if (slowing.norm() < from.norm()) return slowing;
+  return ramp_toward(from, to, acceleration * step);
+}
+
 VelocityTargets SpeedLoop::update(const MotionCommand& command, const Estimate& estimate) {
   // Ramp and integral run in the command's frame, so a turn of the heading
   // turns what the loop has learnt with it and is not slowed by the ramp.
@@ -35,7 +41,7 @@ VelocityTargets SpeedLoop::update(const MotionCommand& command, const Estimate& 
   }
   was_tracking_ = tracking;
   if (!tracking) return targets;
-  ramped_ = ramp_toward(ramped_, commanded, gains_.track_acceleration * step_);
+  ramped_ = ramp_command(ramped_, commanded, gains_.track_acceleration, gains_.track_deceleration, step_);
   integral_ = speed_error_integral(integral_, ramped_, rotate_about_z(estimate.velocity.head<2>(), -heading),
                                    gains_.track_ki, step_, gains_.track_integral_limit);
   targets.desired = rotate_about_z(ramped_, heading);

@@ -24,6 +24,12 @@ Vec2 speed_error_integral(const Vec2& integral, const Vec2& velocity_desired, co
 // The velocity moved from `from` toward `to` by at most max_change (m/s).
 Vec2 ramp_toward(const Vec2& from, const Vec2& to, double max_change);
 
+// One step of the followed command toward `to`: at `deceleration` (m/s^2)
+// while that step slows it down, else at `acceleration`. A robot may stop
+// sooner than it may start: from rest to its top speed the bound fell at
+// 1 m/s^2 (README, Driving).
+Vec2 ramp_command(const Vec2& from, const Vec2& to, double acceleration, double deceleration, double step);
+
 // The velocities one controller step aims at, and the frame they were found in.
 struct VelocityTargets {
   Vec2 desired = Vec2::Zero();    // m/s, v_des: the command within the speed limit (tracking: ramped)

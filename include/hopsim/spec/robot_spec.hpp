@@ -75,6 +75,7 @@ struct ControllerSpec {
   double track_integral_limit = 0; // m/s, bound of the integral, per axis
   double track_max_speed = 0;      // m/s, |v_des| limit in tracking mode
   double track_acceleration = 0;   // m/s^2, how fast the followed command moves to a new one
+  double track_deceleration = 0;   // m/s^2, the same while the followed command slows down
   // Steering (3D; any mode): the command's frame turns at most this fast, and
   // a path of waypoints becomes a velocity along its segments.
   double turn_rate_limit_deg_s = 0;  // deg/s, also the largest turn rate a command may ask

@@ -17,6 +17,7 @@ ControllerSpec tracking_gains() {
   gains.track_integral_limit = 1.5;
   gains.track_max_speed = 2.0;
   gains.track_acceleration = 1.0;
+  gains.track_deceleration = 1.0;
   return gains;
 }
 
@@ -49,6 +50,16 @@ TEST(RampToward, MovesAlongTheStraightLineByAtMostTheChange) {
   EXPECT_NEAR(moved.y(), 0.4, 1e-15);
   EXPECT_EQ(ramp_toward({1, 1}, {1.2, 1.0}, 0.5), Vec2(1.2, 1.0)) << "a near target is reached exactly";
   EXPECT_EQ(ramp_toward({1, 1}, {1, 1}, 0.5), Vec2(1, 1)) << "no change, no division by zero";
+}
+
+TEST(RampCommand, SlowsDownAtTheDecelerationAndSpeedsUpAtTheAcceleration) {
+  EXPECT_NEAR(ramp_command({1.0, 0}, {0.3, 0}, 0.5, 2.0, kStep).x(), 1.0 - 2.0 * kStep, 1e-15);
+  EXPECT_NEAR(ramp_command({0.3, 0}, {1.0, 0}, 0.5, 2.0, kStep).x(), 0.3 + 0.5 * kStep, 1e-15);
+  // A reversal slows down to rest first, then speeds up the other way.
+  EXPECT_NEAR(ramp_command({0.5, 0}, {-0.6, 0}, 0.5, 2.0, kStep).x(), 0.5 - 2.0 * kStep, 1e-15);
+  EXPECT_NEAR(ramp_command({0, 0}, {-0.6, 0}, 0.5, 2.0, kStep).x(), -0.5 * kStep, 1e-15);
+  // Equal rates: exactly ramp_toward, so runs with them are unchanged.
+  EXPECT_EQ(ramp_command({1.0, 0.2}, {0.3, -0.1}, 0.5, 0.5, kStep), ramp_toward({1.0, 0.2}, {0.3, -0.1}, 0.5 * kStep));
 }
 
 TEST(SpeedLoop, InThesisModePlacementAimsAtTheCommandItself) {
@@ -119,7 +130,7 @@ TEST(SpeedLoop, AGaitSwitchKeepsTheRampAndStartsTheIntegralAgain) {
   next.track_max_speed = 0.3;  // the new gait's limit, below where the ramp has got to (0.5)
   loop.switch_gait(next);
   EXPECT_EQ(loop.integral(), Vec2::Zero()) << "it learnt the old gait's shortfall";
-  const double ramped = 0.5 - next.track_acceleration * kStep;  // down toward the new limit
+  const double ramped = 0.5 - next.track_deceleration * kStep;  // down toward the new limit
   const VelocityTargets t = loop.update(command, moving_at({ramped, 0.0}));
   EXPECT_NEAR(t.desired.x(), ramped, 1e-12) << "the ramp goes on from where it was";
   EXPECT_NEAR(loop.integral().x(), 0, 1e-12) << "running at the ramp's speed: no error to learn";
