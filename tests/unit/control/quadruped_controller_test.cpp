@@ -175,35 +175,57 @@ TEST(QuadrupedController, AFootNotYetDownKeepsItsPartnersAngleInsteadOfTheStance
   EXPECT_GT(std::abs(both.legs[1].hip_torque[kAxisX]), 100);  // k4 * roll rate and the thrust feed-forward
 }
 
-TEST(QuadrupedController, AGroupOfThreeStandsOnAPureYawCouple) {
-  // Groups of one and three legs: with the body level and at rest the only
-  // stance hip torques are the yaw servo's couple, which pushes no net force
-  // and turns the body by exactly the servo's moment.
-  const RobotSpec spec = test::shipped_robot("quadruped3d.toml");
-  const Gait gait{"three and one", {{0, 1, 3}, {2}}, {0, 1}};
-  QuadrupedController controller(spec, MotionCommand{}, gait);
-  Estimate e = airborne(spec, gait);
+// Groups of one and three legs, the three standing, the body level and at
+// rest but yawed by 0.1 rad and turning at -0.2 rad/s.
+const Gait& three_and_one() {
+  static const Gait gait{"three and one", {{0, 1, 3}, {2}}, {0, 1}};
+  return gait;
+}
+
+ControllerOutput three_standing_yawed(const RobotSpec& spec, const MotionCommand& command) {
+  QuadrupedController controller(spec, command, three_and_one());
+  Estimate e = airborne(spec, three_and_one());
   e.angles.yaw = 0.1;
   e.angle_rates.z() = -0.2;
-  land(e, gait, 0);
-  const ControllerOutput out = controller.update(e);
+  land(e, three_and_one(), 0);
+  return controller.update(e);
+}
+
+// The standing legs' hips and hip torques.
+struct StandingHips {
+  std::array<Vec2, 3> hips;
+  std::array<AxisPair, 3> torques;
+};
+
+StandingHips standing_hips(const RobotSpec& spec, const Command& c) {
+  StandingHips s;
+  for (size_t i = 0; i < 3; ++i) {
+    const int leg = three_and_one().groups[0][i];
+    s.hips[i] = spec.hips[leg];
+    s.torques[i] = c.legs[leg].hip_torque;
+  }
+  return s;
+}
+
+TEST(QuadrupedController, AGroupOfThreeStandsOnAPureYawCouple) {
+  // The only stance hip torques are the yaw servo's couple, which pushes no
+  // net force and turns the body by exactly the servo's moment.
+  const RobotSpec spec = test::shipped_robot("quadruped3d.toml");
+  const ControllerOutput out = three_standing_yawed(spec, MotionCommand{});
   ASSERT_EQ(out.trace.leg_state, 2);
   const Command& c = out.command;
   const double r = spec.placement_radius();
+  const StandingHips standing = standing_hips(spec, c);
   Vec2 net = Vec2::Zero();
-  std::array<Vec2, 3> hips;
-  std::array<AxisPair, 3> torques;
   for (size_t i = 0; i < 3; ++i) {
-    const int leg = gait.groups[0][i];
-    hips[i] = spec.hips[leg];
-    torques[i] = c.legs[leg].hip_torque;
-    net += foot_force_from_hip_torque(torques[i], r);
+    net += foot_force_from_hip_torque(standing.torques[i], r);
+    const int leg = three_and_one().groups[0][i];
     EXPECT_EQ(c.legs[leg].slider_lower_stop, spec.slider.middle_stop) << "standing leg " << leg;
   }
   EXPECT_NEAR(net.norm(), 0, 1e-9);
   const double servo = yaw_servo_moment(0.1, -0.2, spec.controller.yaw_kp, spec.controller.yaw_kd);
   ASSERT_GT(std::abs(servo), 1);
-  EXPECT_NEAR(yaw_moment_of_hip_torques(hips, torques, r), servo, 1e-9);
+  EXPECT_NEAR(yaw_moment_of_hip_torques(standing.hips, standing.torques, r), servo, 1e-9);
   // The lone leg rests, retracted.
   EXPECT_EQ(c.legs[2].slider_force, spec.controller.retraction_force);
   EXPECT_EQ(c.legs[2].slider_lower_stop, spec.slider.lower_stop);
@@ -211,35 +233,25 @@ TEST(QuadrupedController, AGroupOfThreeStandsOnAPureYawCouple) {
 
 TEST(QuadrupedController, TheStanceYawServoSteersWithItsSteeringGains) {
   // The pace steers stiffer than it holds the thesis's heading 0
-  // (robots/quadruped3d.toml). The body level and at rest, as above: the
-  // servo's moment is the stance hips' whole yaw moment.
+  // (robots/quadruped3d.toml). As above, the servo's moment is the standing
+  // hips' whole yaw moment.
   const RobotSpec spec = test::shipped_robot("quadruped3d.toml", {}, "pace");
   const ControllerSpec& gains = spec.controller;
   ASSERT_GT(gains.steer_yaw_kp, gains.yaw_kp);
-  const Gait gait{"three and one", {{0, 1, 3}, {2}}, {0, 1}};
   MotionCommand steering;
   steering.heading = 0.5;
   for (const bool steers : {false, true}) {
-    QuadrupedController controller(spec, steers ? steering : MotionCommand{}, gait);
-    Estimate e = airborne(spec, gait);
-    e.angles.yaw = 0.1;
-    e.angle_rates.z() = -0.2;
-    land(e, gait, 0);
-    const ControllerOutput out = controller.update(e);
+    const ControllerOutput out = three_standing_yawed(spec, steers ? steering : MotionCommand{});
     ASSERT_EQ(out.trace.leg_state, 2);
-    std::array<Vec2, 3> hips;
-    std::array<AxisPair, 3> torques;
-    for (size_t i = 0; i < 3; ++i) {
-      hips[i] = spec.hips[gait.groups[0][i]];
-      torques[i] = out.command.legs[gait.groups[0][i]].hip_torque;
-    }
+    const StandingHips standing = standing_hips(spec, out.command);
     // Steering, the frame has turned one step toward the heading at the turn-rate limit.
     const double heading = out.trace.heading_desired;
     const double turn_rate = steers ? gains.turn_rate_limit_deg_s * std::numbers::pi / 180 : 0;
     EXPECT_EQ(heading != 0, steers);
     const double servo = steers ? yaw_servo_moment(0.1 - heading, -0.2 - turn_rate, gains.steer_yaw_kp, gains.steer_yaw_kd)
                                 : yaw_servo_moment(0.1, -0.2, gains.yaw_kp, gains.yaw_kd);
-    EXPECT_NEAR(yaw_moment_of_hip_torques(hips, torques, spec.placement_radius()), servo, 1e-9) << "steering " << steers;
+    EXPECT_NEAR(yaw_moment_of_hip_torques(standing.hips, standing.torques, spec.placement_radius()), servo, 1e-9)
+        << "steering " << steers;
   }
 }
 
