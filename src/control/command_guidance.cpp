@@ -89,6 +89,7 @@ CommandFrame CommandGuidance::update(const MotionCommand& command, const Vec3& p
     frame.velocity = command.desired_velocity(position, speed_limit);
     return frame;
   }
+  frame.on_path = true;
   if (command.waypoints.empty()) {
     // A path of no points: nothing to run to, so the robot hops in place.
     waypoints_.clear();

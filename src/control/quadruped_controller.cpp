@@ -172,9 +172,9 @@ QuadrupedController::Frame QuadrupedController::frame(const Estimate& e, Control
   f.max_angle = spec_.leg.angle_limit_deg * std::numbers::pi / 180;
   f.heading_desired = targets.frame.heading;
   f.turn_rate_desired = targets.frame.turn_rate;
-  const bool steering = f.heading_desired != 0 || f.turn_rate_desired != 0 || command_.mode == MotionCommand::Mode::Path;
-  f.yaw_kp = steering ? gains_.steer_yaw_kp : gains_.yaw_kp;
-  f.yaw_kd = steering ? gains_.steer_yaw_kd : gains_.yaw_kd;
+  const bool steers = targets.frame.steers();
+  f.yaw_kp = steers ? gains_.steer_yaw_kp : gains_.yaw_kp;
+  f.yaw_kd = steers ? gains_.steer_yaw_kd : gains_.yaw_kd;
   return f;
 }
 

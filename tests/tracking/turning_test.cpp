@@ -2,7 +2,7 @@
 // 1.0 m/s (the 3D monopod at its top speed, 0.9), tracking mode. Measured
 // (README, Driving): the trot ends within 1.1 deg of a 90 deg heading and
 // turns at 29.9-30.1 deg/s told 30; the pace, steering with its stiffer yaw
-// gains, ends within 4.2 deg of the heading and 4.3 deg of the turning one
+// gains, ends within 2.9 deg of the heading and 4.3 deg of the turning one
 // (20 runs; 10 runs here); the monopod's direction of travel is
 // within 0.1 deg of a 135 deg heading and 2.2 deg of one turning at 30
 // deg/s. The bands are the targets (5 deg, 10 % of the rate).

@@ -49,8 +49,13 @@ struct CommandFrame {
   double turn_rate = 0;          // rad/s, of the heading this step
   Vec2 velocity = Vec2::Zero();  // m/s, in the frame (x along the heading), within the speed limit
   // Paths only:
+  bool on_path = false;    // the command is a path (of any number of points)
   int waypoint = -1;       // index of the waypoint run to; -1 without a path or on its end
   double cross_track = 0;  // m
+
+  // The frame is not the thesis's world frame: it is turned, turning or
+  // follows a path (the quadruped's yaw servo then uses its steering gains).
+  bool steers() const { return heading != 0 || turn_rate != 0 || on_path; }
 };
 
 // A run's guidance: the heading as it turns and the progress along a path.

@@ -64,8 +64,8 @@ class QuadrupedController final : public Controller {
     Vec2 velocity = Vec2::Zero(), velocity_desired = Vec2::Zero();  // m/s, heading frame (x forward)
     double max_angle = 0;                 // rad, hip stops
     double heading_desired = 0, turn_rate_desired = 0;  // rad, rad/s: the command's frame, which the body turns to
-    // The stance yaw servo's gains: steer_yaw_* while the frame is turned or
-    // turning or a path steers it, yaw_* for the thesis's heading 0.
+    // The stance yaw servo's gains: steer_yaw_* while the command's frame
+    // steers (CommandFrame::steers), yaw_* for the thesis's heading 0.
     double yaw_kp = 0, yaw_kd = 0;  // N m/rad, N m s/rad
   };
   // Whether a switch into a gait of one group may happen at this liftoff.

@@ -94,6 +94,20 @@ TEST(CommandGuidance, TheThesisFrameIsTheWorld) {
     EXPECT_EQ(frame.turn_rate, 0);
     EXPECT_EQ(frame.velocity, Vec2(0.5, 0.1));
     EXPECT_EQ(frame.waypoint, -1);
+    EXPECT_FALSE(frame.steers());
+  }
+}
+
+TEST(CommandGuidance, AHeadingATurnRateOrAPathSteers) {
+  MotionCommand heading, turning, path, empty_path;
+  heading.heading = 0.5;
+  turning.turn_rate = 0.1;
+  path.mode = empty_path.mode = MotionCommand::Mode::Path;
+  path.waypoints = {{1, 0}};
+  path.path_speed = 0.5;
+  for (const MotionCommand* command : {&heading, &turning, &path, &empty_path}) {
+    CommandGuidance guidance(steering_gains(), kStep);
+    EXPECT_TRUE(guidance.update(*command, Vec3::Zero(), 0, 1.2).steers());
   }
 }
 

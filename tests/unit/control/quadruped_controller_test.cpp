@@ -5,10 +5,9 @@
 
 #include <gtest/gtest.h>
 
-#include <numbers>
-
 #include <cmath>
 #include <memory>
+#include <numbers>
 #include <optional>
 #include <stdexcept>
 #include <string>
