@@ -5,9 +5,9 @@
 namespace hopsim {
 
 Vec2 speed_error_integral(const Vec2& integral, const Vec2& velocity_desired, const Vec2& velocity, double ki,
-                          double step, double limit) {
+                          double step, const Vec2& limit) {
   const Vec2 next = integral + ki * step * (velocity_desired - velocity);
-  return {std::clamp(next.x(), -limit, limit), std::clamp(next.y(), -limit, limit)};
+  return {std::clamp(next.x(), -limit.x(), limit.x()), std::clamp(next.y(), -limit.y(), limit.y())};
 }
 
 Vec2 ramp_toward(const Vec2& from, const Vec2& to, double max_change) {
@@ -42,8 +42,13 @@ VelocityTargets SpeedLoop::update(const MotionCommand& command, const Estimate& 
   was_tracking_ = tracking;
   if (!tracking) return targets;
   ramped_ = ramp_command(ramped_, commanded, gains_.track_acceleration, gains_.track_deceleration, step_);
+  // Along the heading the integral carries only the gait's shortfall; a push
+  // that slows the body winds it up, and unbounded it then overdrives the
+  // 3D bound (README, Pushes).
+  const Vec2 limit(std::min(gains_.track_integral_limit_along, gains_.track_integral_limit),
+                   gains_.track_integral_limit);
   integral_ = speed_error_integral(integral_, ramped_, rotate_about_z(estimate.velocity.head<2>(), -heading),
-                                   gains_.track_ki, step_, gains_.track_integral_limit);
+                                   gains_.track_ki, step_, limit);
   targets.desired = rotate_about_z(ramped_, heading);
   targets.placement = rotate_about_z(ramped_ + integral_, heading);
   return targets;

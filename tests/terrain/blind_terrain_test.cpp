@@ -85,14 +85,15 @@ TEST(BlindTerrain, Biped) { expect_blind({"biped.toml", "", 1.0}, {0, 0, 0, 0, 2
 TEST(BlindTerrain, BipedAdaptingToTheGround) { expect_blind({"biped.toml", "", 1.0, true}, {0, 0, 0, 0, 0}); }
 // The quadruped's gaits fall short: the 3D trot and pace climb the slope
 // badly (16 and 20 of 20), the pace trips on the step up (15), the 3D bound
-// falls on rough ground (20), the 2D trot stops on the climb (20 stalls:
+// falls on rough ground (14; 20 before its integral along the heading was
+// bounded, robots/quadruped3d.toml), the 2D trot stops on the climb (20 stalls:
 // thrown back at the slope's foot, it ends standing still with a retracted
 // resting foot on the rising ground).
 TEST(BlindTerrain, Quadruped3DTrot) {
   expect_blind({"quadruped3d.toml", "trot", 1.0}, {2, 1, 16, 9, 2}, {0, 0, 3, 0, 0});
 }
 TEST(BlindTerrain, Quadruped3DPace) { expect_blind({"quadruped3d.toml", "pace", 1.0}, {15, 0, 20, 1, 9}); }
-TEST(BlindTerrain, Quadruped3DBound) { expect_blind({"quadruped3d.toml", "bound", 1.0}, {0, 0, 3, 3, 20}); }
+TEST(BlindTerrain, Quadruped3DBound) { expect_blind({"quadruped3d.toml", "bound", 1.0}, {0, 0, 3, 3, 14}); }
 TEST(BlindTerrain, Quadruped2DTrot) {
   expect_blind({"quadruped2d.toml", "trot", 1.0}, {3, 0, 0, 8, 0}, {3, 0, 20, 2, 2});
 }

@@ -5,7 +5,8 @@
 // (k6 = 0.2 reaches 0.75 of the command at 0.3 m/s and falls at 1.0). An
 // integral of the speed error moves the velocity the placement aims at until
 // the achieved mean speed is the command:
-//   v_ref = v_des + I,  dI/dt = ki (v_des - v),  each axis of I within +-limit.
+//   v_ref = v_des + I,  dI/dt = ki (v_des - v),  each axis of I within +-limit
+// (along the heading within the tighter of its two limits).
 // In the command's frame (the world's, unless it has a heading), so a monopod
 // that yaws keeps what it learnt and a turn carries it along. The command it
 // follows moves toward the requested one at a bounded acceleration: told
@@ -17,9 +18,9 @@
 
 namespace hopsim {
 
-// One step of the integral: the new integral, each axis clamped to +-limit.
+// One step of the integral: the new integral, each axis clamped to +-its limit.
 Vec2 speed_error_integral(const Vec2& integral, const Vec2& velocity_desired, const Vec2& velocity, double ki,
-                          double step, double limit);
+                          double step, const Vec2& limit);
 
 // The velocity moved from `from` toward `to` by at most max_change (m/s).
 Vec2 ramp_toward(const Vec2& from, const Vec2& to, double max_change);

@@ -15,6 +15,7 @@ ControllerSpec tracking_gains() {
   gains.track = true;
   gains.track_ki = 2.0;
   gains.track_integral_limit = 1.5;
+  gains.track_integral_limit_along = 1.5;
   gains.track_max_speed = 2.0;
   gains.track_acceleration = 1.0;
   gains.track_deceleration = 1.0;
@@ -34,14 +35,14 @@ MotionCommand velocity_command(const Vec2& velocity) {
 }
 
 TEST(SpeedErrorIntegral, AddsTheGainTimesTheErrorOverOneStep) {
-  const Vec2 next = speed_error_integral({0.1, -0.2}, {1.0, 0.0}, {0.6, 0.1}, 2.0, kStep, 1.0);
+  const Vec2 next = speed_error_integral({0.1, -0.2}, {1.0, 0.0}, {0.6, 0.1}, 2.0, kStep, {1.0, 1.0});
   EXPECT_DOUBLE_EQ(next.x(), 0.1 + 2.0 * kStep * 0.4);
   EXPECT_DOUBLE_EQ(next.y(), -0.2 - 2.0 * kStep * 0.1);
 }
 
-TEST(SpeedErrorIntegral, EachAxisStopsAtTheLimit) {
-  const Vec2 next = speed_error_integral({0.49, -0.49}, {2.0, -2.0}, {0.0, 0.0}, 10.0, kStep, 0.5);
-  EXPECT_EQ(next, Vec2(0.5, -0.5));
+TEST(SpeedErrorIntegral, EachAxisStopsAtItsOwnLimit) {
+  const Vec2 next = speed_error_integral({0.49, -0.44}, {2.0, -2.0}, {0.0, 0.0}, 10.0, kStep, {0.5, 0.45});
+  EXPECT_EQ(next, Vec2(0.5, -0.45));
 }
 
 TEST(RampToward, MovesAlongTheStraightLineByAtMostTheChange) {
@@ -119,6 +120,24 @@ TEST(SpeedLoop, AHeadingTurnsTheCommandAndWhatTheLoopLearnt) {
   EXPECT_GT(loop.integral().x(), 0) << "the integral lives in the command's frame: x along the heading";
   EXPECT_NEAR(t.placement.x(), 0, 1e-12);
   EXPECT_NEAR(t.placement.y(), 0.5 + loop.integral().x(), 1e-12);
+}
+
+TEST(SpeedLoop, AlongTheHeadingTheIntegralStopsAtTheTighterLimit) {
+  ControllerSpec gains = tracking_gains();
+  gains.track_integral_limit_along = 0.2;
+  gains.turn_rate_limit_deg_s = 90 / kStep;
+  MotionCommand command = velocity_command({0.5, 0.0});
+  command.heading = std::numbers::pi / 2;  // +y: the world's y is along the heading
+  SpeedLoop loop(gains, kStep);
+  // At rest, pushed off its line (world +x is to the right of the heading):
+  // both components wind up, each to its own bound.
+  for (int i = 0; i < 4000; ++i) loop.update(command, moving_at({0.3, 0.0}));
+  EXPECT_EQ(loop.integral().x(), 0.2) << "along the heading";
+  EXPECT_EQ(loop.integral().y(), gains.track_integral_limit) << "across it";
+  gains.track_integral_limit_along = 2.0;
+  SpeedLoop looser(gains, kStep);
+  for (int i = 0; i < 4000; ++i) looser.update(command, moving_at({0.3, 0.0}));
+  EXPECT_EQ(looser.integral().x(), gains.track_integral_limit) << "the per-axis bound is the tighter one";
 }
 
 TEST(SpeedLoop, AGaitSwitchKeepsTheRampAndStartsTheIntegralAgain) {
