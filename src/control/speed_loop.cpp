@@ -44,7 +44,7 @@ VelocityTargets SpeedLoop::update(const MotionCommand& command, const Estimate& 
   ramped_ = ramp_command(ramped_, commanded, gains_.track_acceleration, gains_.track_deceleration, step_);
   // Along the heading the integral carries only the gait's shortfall; a push
   // that slows the body winds it up, and unbounded it then overdrives the
-  // 3D bound (README, Pushes).
+  // bound (README, Pushes).
   const Vec2 limit(std::min(gains_.track_integral_limit_along, gains_.track_integral_limit),
                    gains_.track_integral_limit);
   integral_ = speed_error_integral(integral_, ramped_, rotate_about_z(estimate.velocity.head<2>(), -heading),

@@ -107,7 +107,7 @@ TEST(BlindTerrain, Quadruped3DTrotAdaptingToTheGround) {
 TEST(BlindTerrain, Quadruped2DTrotAdaptingToTheGround) {
   expect_blind({"quadruped2d.toml", "trot", 1.0, true}, {1, 0, 2, 1, 2}, {2, 0, 4, 3, 0});
 }
-TEST(BlindTerrain, Quadruped2DBound) { expect_blind({"quadruped2d.toml", "bound", 1.0}, {0, 0, 2, 1, 6}); }
+TEST(BlindTerrain, Quadruped2DBound) { expect_blind({"quadruped2d.toml", "bound", 1.0}, {0, 0, 1, 0, 3}); }
 
 }  // namespace
 }  // namespace hopsim
