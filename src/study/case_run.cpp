@@ -17,6 +17,13 @@ double achieved_speed(const Summary& summary, const CaseCommand& command, int di
   return std::cos(heading) * along_x + std::sin(heading) * summary.number("speed_y_mean_mps");
 }
 
+Push study_push(const CaseCommand& command, int dim, double duration_s, int seed) {
+  const double direction = command.push_direction_deg * std::numbers::pi / 180;
+  const double force = command.push_impulse_ns / kStudyPushDuration;
+  return {study_push_time(duration_s, seed),
+          Vec3(force * std::cos(direction), dim == 3 ? force * std::sin(direction) : 0.0, 0), kStudyPushDuration};
+}
+
 Summary run_study_case(const Study& study, size_t case_index, int seed) {
   const RobotSpec& spec = study.specs.at(case_index);
   const CaseCommand& command = study.cases.at(case_index).command;
@@ -29,13 +36,7 @@ Summary run_study_case(const Study& study, size_t case_index, int seed) {
   request.gait = study.gait;
   request.duration_s = study.duration_s;
   request.terrain = study.terrains.at(case_index);
-  if (command.push_impulse_ns > 0) {
-    const double direction = command.push_direction_deg * std::numbers::pi / 180;
-    const double force = command.push_impulse_ns / kStudyPushDuration;
-    request.pushes.push_back({study_push_time(study.duration_s, seed),
-                              Vec3(force * std::cos(direction), spec.dim == 3 ? force * std::sin(direction) : 0.0, 0),
-                              kStudyPushDuration});
-  }
+  if (command.push_impulse_ns > 0) request.pushes.push_back(study_push(command, spec.dim, study.duration_s, seed));
   StudyMeasures measures(spec, study.duration_s / 2);
   RunOutcome outcome = run_simulation(spec, request, &measures);
   measures.add_to(outcome.summary);

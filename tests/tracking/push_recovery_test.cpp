@@ -8,14 +8,12 @@
 // the per-axis bound alone (2.0 m/s), 0 and 1 with 0.5 (README, Pushes).
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <cstdio>
-#include <numbers>
 #include <string>
 #include <vector>
 
 #include "ensemble.hpp"
-#include "hopsim/study/study.hpp"
+#include "hopsim/study/case_run.hpp"
 #include "test_support.hpp"
 
 namespace hopsim {
@@ -26,7 +24,9 @@ constexpr double kDuration = 20;  // s, the study's
 
 int falls_pushed(const std::vector<Override>& overrides, double impulse_ns, double direction_deg) {
   const RobotSpec spec = test::shipped_robot("quadruped3d.toml", overrides, "bound");
-  const double force = impulse_ns / kStudyPushDuration, direction = direction_deg * std::numbers::pi / 180;
+  CaseCommand push;
+  push.push_impulse_ns = impulse_ns;
+  push.push_direction_deg = direction_deg;
   int falls = 0;
   for (int seed = 1; seed <= kRuns; ++seed) {
     RunRequest request;
@@ -34,8 +34,7 @@ int falls_pushed(const std::vector<Override>& overrides, double impulse_ns, doub
     request.gait = "bound";
     request.duration_s = kDuration;
     request.initial = perturbed_start(spec.dim, seed, 0.01);
-    request.pushes.push_back({study_push_time(kDuration, seed),
-                              Vec3(force * std::cos(direction), force * std::sin(direction), 0), kStudyPushDuration});
+    request.pushes.push_back(study_push(push, spec.dim, kDuration, seed));
     if (run_simulation(spec, request).summary.number("fell") > 0) ++falls;
   }
   return falls;
