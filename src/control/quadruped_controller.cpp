@@ -175,6 +175,7 @@ QuadrupedController::Frame QuadrupedController::frame(const Estimate& e, Control
   const bool steers = targets.frame.steers();
   f.yaw_kp = steers ? gains_.steer_yaw_kp : gains_.yaw_kp;
   f.yaw_kd = steers ? gains_.steer_yaw_kd : gains_.yaw_kd;
+  f.roll_k3 = leaving_pace_ ? gains_.k3_roll_after_pace : steers ? gains_.steer_roll_k3 : gains_.k3;
   return f;
 }
 
@@ -236,9 +237,9 @@ void QuadrupedController::stand(const Estimate& e, const Frame& f, const Virtual
     // Stiffer about x in the trot after a pace: its rocking dies within 3
     // strides. A stiffer rate term is no help: k4 1.25 times over fell 3 and
     // 2 of 20 (the full torque on each standing leg is near its limit at 4 ms).
-    const double roll_k3 = leaving_pace_ ? gains.k3_roll_after_pace : gains.k3;
+    // Stiffer in the bound's turns, whose flights roll the pitching body (README, Driving).
     attitude[kAxisX] =
-        stance_attitude_torque(e.angles.roll - tilt.roll, e.angle_rates.x(), -f.velocity.y(), roll_k3, gains.k4,
+        stance_attitude_torque(e.angles.roll - tilt.roll, e.angle_rates.x(), -f.velocity.y(), f.roll_k3, gains.k4,
                                gains.kx5);
   }
   std::array<AxisPair, kMaxLegs> torque{};

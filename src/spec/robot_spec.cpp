@@ -137,6 +137,8 @@ const std::vector<RobotKey>& robot_schema() {
         non_negative(), kStiffness}, kVirtualLegs, HOPSIM_FIELD(double, controller.steer_yaw_kp)},
       {{"controller.steer_yaw_kd", Number, "N m s/rad", "stance yaw servo damping while the command steers",
         non_negative(), kDamping}, kVirtualLegs, HOPSIM_FIELD(double, controller.steer_yaw_kd)},
+      {{"controller.steer_roll_k3", Number, "N m/rad", "3D: stance roll stiffness (k3 about x) while the command steers",
+        non_negative(), kStiffness}, kVirtualLegs, HOPSIM_FIELD(double, controller.steer_roll_k3)},
       {{"controller.pitch_torque_limit", Number, "N m", "stance attitude torque about y saturates here (inf: none)",
         {0, kInf, true, false, true}, {0, 1e5, false, false, true}}, kVirtualLegs, HOPSIM_FIELD(double, controller.pitch_torque_limit)},
       {{"controller.pronk_stiffness", Number, "N/m", "pronk: each standing leg a spring of this stiffness about its full length",

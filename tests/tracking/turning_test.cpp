@@ -3,7 +3,9 @@
 // (README, Driving): the trot ends within 1.1 deg of a 90 deg heading and
 // turns at 29.9-30.1 deg/s told 30; the pace, steering with its stiffer yaw
 // gains, ends within 2.9 deg of the heading and 4.3 deg of the turning one
-// (20 runs; 10 runs here); the monopod's direction of travel is
+// (20 runs; 10 runs here); the bound, steering with a stiffer roll servo
+// and yaw gains, ends within 2.1 and 3.6 deg (20 runs; with neither, 3
+// and 9 of 20 fell); the monopod's direction of travel is
 // within 0.1 deg of a 135 deg heading and 2.2 deg of one turning at 30
 // deg/s. The bands are the targets (5 deg, 10 % of the rate).
 #include <gtest/gtest.h>
@@ -81,6 +83,10 @@ TEST(Turning, TheTrotFollowsATurnRate) { expect_follows_a_turn_rate("trot"); }
 // The pace steers with its stiffer steering gains (controller.steer_yaw_kp).
 TEST(Turning, ThePaceEndsOnItsHeading) { expect_ends_on_its_heading("pace"); }
 TEST(Turning, ThePaceFollowsATurnRate) { expect_follows_a_turn_rate("pace"); }
+// The bound steers with a stiffer roll servo too (controller.steer_roll_k3):
+// with the thesis's k3 and 100/30, 5 of these 10 runs fell at 30 deg/s.
+TEST(Turning, TheBoundEndsOnItsHeading) { expect_ends_on_its_heading("bound"); }
+TEST(Turning, TheBoundFollowsATurnRate) { expect_follows_a_turn_rate("bound"); }
 
 // The monopod servoes no yaw: its body spins as it will, its direction of travel follows.
 TEST(Turning, TheMonopodSteersItsDirectionOfTravel) {

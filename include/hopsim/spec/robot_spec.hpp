@@ -58,6 +58,7 @@ struct ControllerSpec {
   double yaw_kd = 0;         // N m s/rad, quadruped: stance yaw servo damping
   double steer_yaw_kp = 0;   // N m/rad, quadruped: the same while the command steers (heading, turn rate, path)
   double steer_yaw_kd = 0;   // N m s/rad, quadruped: the same while the command steers
+  double steer_roll_k3 = 0;  // N m/rad, quadruped 3D: stance roll stiffness (k3 about x) while the command steers
   double pitch_torque_limit = 0;  // N m, quadruped: stance attitude torque about y saturates here (inf: none)
   // The pronk (quadruped, a gait of one group; control/pronk_laws.hpp).
   double pronk_stiffness = 0;   // N/m, each standing leg a spring about its full length

@@ -254,6 +254,30 @@ TEST(QuadrupedController, TheStanceYawServoSteersWithItsSteeringGains) {
   }
 }
 
+TEST(QuadrupedController, TheBoundHoldsItsRollStifferWhileItSteers) {
+  // controller.steer_roll_k3 (the bound's gait section): a turn's flights
+  // roll the pitching body. A standing pair rolled 0.05 rad, at rest: the
+  // roll servo's torque about x is the same on both hips (the yaw couple of
+  // a side-by-side pair is about y alone).
+  const RobotSpec spec = test::shipped_robot("quadruped3d.toml", {}, "bound");
+  const Gait& bound = gait_named("bound");
+  ASSERT_GT(spec.controller.steer_roll_k3, spec.controller.k3);
+  MotionCommand steering;
+  steering.heading = 0.5;
+  QuadrupedController holding(spec, MotionCommand{}, bound), steered(spec, steering, bound);
+  Estimate rolled = airborne(spec, bound);
+  land(rolled, bound, 0);
+  rolled.angles.roll = 0.05;
+  const ControllerOutput held = holding.update(rolled), steers = steered.update(rolled);
+  ASSERT_EQ(held.trace.leg_state, 2);
+  ASSERT_EQ(steers.trace.leg_state, 2);
+  for (int leg : bound.groups[0]) {
+    EXPECT_NEAR(held.command.legs[leg].hip_torque[kAxisX], spec.controller.k3 * 0.05, 1e-9) << "leg " << leg;
+    EXPECT_NEAR(steers.command.legs[leg].hip_torque[kAxisX], spec.controller.steer_roll_k3 * 0.05, 1e-9)
+        << "leg " << leg;
+  }
+}
+
 // Gait switches (issue 13): asked for at any time, made at the next liftoff.
 struct Switching {
   RobotSpec spec = test::shipped_robot("quadruped3d.toml");
