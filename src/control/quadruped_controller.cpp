@@ -175,7 +175,8 @@ QuadrupedController::Frame QuadrupedController::frame(const Estimate& e, Control
   const bool steers = targets.frame.steers();
   f.yaw_kp = steers ? gains_.steer_yaw_kp : gains_.yaw_kp;
   f.yaw_kd = steers ? gains_.steer_yaw_kd : gains_.yaw_kd;
-  f.roll_k3 = leaving_pace_ ? gains_.k3_roll_after_pace : steers ? gains_.steer_roll_k3 : gains_.k3;
+  f.roll_k3 = leaving_pace_ ? gains_.k3_roll_after_pace
+                            : gains_.k3 * (steers ? gains_.steer_roll_stiffness_scale : gains_.roll_stiffness_scale);
   return f;
 }
 

@@ -1,4 +1,4 @@
-// The 3D bound's push recovery in tracking mode (issue 14 item 2): its
+// The 3D bound's push recovery (issue 14 item 2). In tracking mode its
 // speed-loop integral along the heading is bounded at 0.5 m/s
 // (controller.track_integral_limit_along), because a push that slows the
 // body winds the integral up and the wound integral then overdrives it.
@@ -56,6 +56,26 @@ TEST(PushRecovery, TheBoundedIntegralKeepsThe3DBoundUpWhereTheUnboundedOneOverdr
   // still compares the two settings.
   EXPECT_LE(bounded_falls, 1);
   EXPECT_GE(unbounded_falls, 10);
+}
+
+// Thesis mode, a stiffer roll servo asked for (controller.roll_stiffness_scale,
+// 1 in every shipped file: the thesis's k3): the push study over it
+// (robots/studies/push_quadruped3d_bound_roll.toml) survives 8 N s sideways
+// with 1 and 20 with 6. Its runs pushed sideways at 10 N s, where 1 first falls.
+TEST(PushRecovery, AStifferRollServoKeepsTheThesisBoundUpPushedSideways) {
+  int stiff_falls = 0, thesis_falls = 0;
+  for (double direction : {90.0, 270.0}) {
+    const int stiff = falls_pushed({{"controller.roll_stiffness_scale", "6"}}, 10, direction),
+              thesis = falls_pushed({}, 10, direction);
+    std::printf("thesis bound pushed at %g deg, 10 N s: falls %d/%d with roll k3 6 times k3 (the thesis's: %d)\n",
+                direction, stiff, kRuns, thesis);
+    stiff_falls += stiff;
+    thesis_falls += thesis;
+  }
+  // Bands: as measured (0 and 4 of 40); the second guards that the
+  // test still compares the two settings.
+  EXPECT_LE(stiff_falls, 1);
+  EXPECT_GE(thesis_falls, 2);
 }
 
 }  // namespace

@@ -83,7 +83,7 @@ TEST(Turning, TheTrotFollowsATurnRate) { expect_follows_a_turn_rate("trot"); }
 // The pace steers with its stiffer steering gains (controller.steer_yaw_kp).
 TEST(Turning, ThePaceEndsOnItsHeading) { expect_ends_on_its_heading("pace"); }
 TEST(Turning, ThePaceFollowsATurnRate) { expect_follows_a_turn_rate("pace"); }
-// The bound steers with a stiffer roll servo too (controller.steer_roll_k3):
+// The bound steers with a stiffer roll servo too (controller.steer_roll_stiffness_scale):
 // with the thesis's k3 and 100/30, 5 of these 10 runs fell at 30 deg/s.
 TEST(Turning, TheBoundEndsOnItsHeading) { expect_ends_on_its_heading("bound"); }
 TEST(Turning, TheBoundFollowsATurnRate) { expect_follows_a_turn_rate("bound"); }

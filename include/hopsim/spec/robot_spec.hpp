@@ -53,12 +53,13 @@ struct ControllerSpec {
   double retraction_force = 0; // N, biped/quadruped: slider force that lifts a leg (negative)
   double flight_force_limit = 0;  // N, quadruped: cap on a flying leg's extension force
   double kx5 = 0;            // N s, quadruped 3D: stance speed term about x (eq. 5.15's k_x5)
+  double roll_stiffness_scale = 1;  // quadruped 3D: stance roll stiffness (k3 about x) as a multiple of k3
   double k3_roll_after_pace = 0;  // N m/rad, quadruped 3D: stance roll stiffness of the trot a switch out of the pace starts
   double yaw_kp = 0;         // N m/rad, quadruped: stance yaw servo stiffness
   double yaw_kd = 0;         // N m s/rad, quadruped: stance yaw servo damping
   double steer_yaw_kp = 0;   // N m/rad, quadruped: the same while the command steers (heading, turn rate, path)
   double steer_yaw_kd = 0;   // N m s/rad, quadruped: the same while the command steers
-  double steer_roll_k3 = 0;  // N m/rad, quadruped 3D: stance roll stiffness (k3 about x) while the command steers
+  double steer_roll_stiffness_scale = 1;  // quadruped 3D: the same while the command steers
   double pitch_torque_limit = 0;  // N m, quadruped: stance attitude torque about y saturates here (inf: none)
   // The pronk (quadruped, a gait of one group; control/pronk_laws.hpp).
   double pronk_stiffness = 0;   // N/m, each standing leg a spring about its full length

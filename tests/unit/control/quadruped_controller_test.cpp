@@ -255,13 +255,17 @@ TEST(QuadrupedController, TheStanceYawServoSteersWithItsSteeringGains) {
 }
 
 TEST(QuadrupedController, TheBoundHoldsItsRollStifferWhileItSteers) {
-  // controller.steer_roll_k3 (the bound's gait section): a turn's flights
-  // roll the pitching body. A standing pair rolled 0.05 rad, at rest: the
-  // roll servo's torque about x is the same on both hips (the yaw couple of
-  // a side-by-side pair is about y alone).
-  const RobotSpec spec = test::shipped_robot("quadruped3d.toml", {}, "bound");
+  // The roll servo's stiffness is k3 times roll_stiffness_scale (here set
+  // apart from the thesis's 1), and times steer_roll_stiffness_scale (the
+  // bound's gait section) while the command steers:
+  // a turn's flights roll the pitching body. A standing pair rolled 0.05
+  // rad, at rest: the roll servo's torque about x is the same on both hips
+  // (the yaw couple of a side-by-side pair is about y alone).
+  const RobotSpec spec =
+      test::shipped_robot("quadruped3d.toml", {{"controller.roll_stiffness_scale", "1.5"}}, "bound");
   const Gait& bound = gait_named("bound");
-  ASSERT_GT(spec.controller.steer_roll_k3, spec.controller.k3);
+  const ControllerSpec& gains = spec.controller;
+  ASSERT_GT(gains.steer_roll_stiffness_scale, gains.roll_stiffness_scale);
   MotionCommand steering;
   steering.heading = 0.5;
   QuadrupedController holding(spec, MotionCommand{}, bound), steered(spec, steering, bound);
@@ -272,8 +276,8 @@ TEST(QuadrupedController, TheBoundHoldsItsRollStifferWhileItSteers) {
   ASSERT_EQ(held.trace.leg_state, 2);
   ASSERT_EQ(steers.trace.leg_state, 2);
   for (int leg : bound.groups[0]) {
-    EXPECT_NEAR(held.command.legs[leg].hip_torque[kAxisX], spec.controller.k3 * 0.05, 1e-9) << "leg " << leg;
-    EXPECT_NEAR(steers.command.legs[leg].hip_torque[kAxisX], spec.controller.steer_roll_k3 * 0.05, 1e-9)
+    EXPECT_NEAR(held.command.legs[leg].hip_torque[kAxisX], 1.5 * gains.k3 * 0.05, 1e-9) << "leg " << leg;
+    EXPECT_NEAR(steers.command.legs[leg].hip_torque[kAxisX], gains.steer_roll_stiffness_scale * gains.k3 * 0.05, 1e-9)
         << "leg " << leg;
   }
 }
