@@ -47,8 +47,11 @@ VelocityTargets SpeedLoop::update(const MotionCommand& command, const Estimate& 
   // bound (README, Pushes).
   const Vec2 limit(std::min(gains_.track_integral_limit_along, gains_.track_integral_limit),
                    gains_.track_integral_limit);
-  integral_ = speed_error_integral(integral_, ramped_, rotate_about_z(estimate.velocity.head<2>(), -heading),
-                                   gains_.track_ki, step_, limit);
+  // A robot lags a ramping command; an integral that learns the lag as a
+  // shortfall overshoots once the ramp ends (the bound's; README, Driving).
+  if (gains_.track_integral_while_ramping || ramped_ == commanded)
+    integral_ = speed_error_integral(integral_, ramped_, rotate_about_z(estimate.velocity.head<2>(), -heading),
+                                     gains_.track_ki, step_, limit);
   targets.desired = rotate_about_z(ramped_, heading);
   targets.placement = rotate_about_z(ramped_ + integral_, heading);
   return targets;

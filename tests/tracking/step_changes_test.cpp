@@ -9,6 +9,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 #include <vector>
 
 #include "ensemble.hpp"
@@ -31,14 +33,14 @@ class SpeedRecorder final : public StepObserver {
 
 // Seconds from each change until the trailing mean over `window` s stays
 // within the tolerance to the next change (the whole hold if it never does).
-std::vector<double> settling_times(const SpeedRecorder& r, double window) {
+std::vector<double> settling_times(const SpeedRecorder& r, double window, const std::vector<double>& commands) {
   std::vector<double> sums = {0};
   for (double v : r.speed) sums.push_back(sums.back() + v);
   const double step = r.time[1] - r.time[0];
   const auto samples = static_cast<size_t>(std::lround(window / step));
   std::vector<double> settled;
   for (size_t change = 1; change < kSpeeds.size(); ++change) {
-    const double from = kHold * static_cast<double>(change), command = kSpeeds[change];
+    const double from = kHold * static_cast<double>(change), command = commands[change - 1];
     const double tolerance = std::max(0.1 * std::abs(command), 0.1);
     double last_outside = from;
     for (size_t k = samples; k < r.time.size(); ++k) {
@@ -51,25 +53,70 @@ std::vector<double> settling_times(const SpeedRecorder& r, double window) {
   return settled;
 }
 
-TEST(StepChanges, TheBipedSettlesWithinThreeSecondsOfEachChange) {
-  const RobotSpec spec = test::shipped_robot("biped.toml", {{"controller.track", "true"}});
+// Each run's settling times after each change, 20 perturbed runs of the
+// schedule, its speeds capped at the file's limit in force.
+struct Settling {
+  int falls = 0;
+  std::vector<std::vector<double>> times;  // per run that did not fall, per change (s)
+  std::vector<double> commands;           // per change (m/s)
+};
+
+Settling settle(const std::string& file, const std::string& gait, const std::vector<Override>& overrides) {
+  std::vector<Override> tracking = overrides;
+  tracking.push_back({"controller.track", "true"});
+  const RobotSpec spec = test::shipped_robot(file, tracking, gait);
+  Settling result;
   RunRequest request;
+  request.gait = gait;
   for (size_t i = 0; i < kSpeeds.size(); ++i) {
     TimedCommand entry;
     entry.at_s = kHold * static_cast<double>(i);
-    entry.command = test::forward(kSpeeds[i]);
+    entry.command = test::forward(std::min(kSpeeds[i], spec.controller.speed_limit(true)));
+    if (i > 0) result.commands.push_back(entry.command.velocity.x());
     request.schedule.push_back(entry);
   }
   request.duration_s = kHold * static_cast<double>(kSpeeds.size());
   std::vector<SpeedRecorder> recorders(20);
   const test::Ensemble e = test::run_ensemble(spec, request, 20, 0.01, [&](int seed) { return &recorders[seed - 1]; });
-  ASSERT_EQ(e.falls, 0);
+  result.falls = e.falls;
   for (size_t i = 0; i < recorders.size(); ++i) {
+    if (e.summaries[i].number("fell") > 0) continue;
     const double stride = 2 * e.summaries[i].number("hop_period_median_s");  // a hop of each leg
-    const std::vector<double> settled = settling_times(recorders[i], stride);
-    for (size_t change = 0; change < settled.size(); ++change)
-      EXPECT_LE(settled[change], 3.0) << "seed " << i + 1 << ", the change to " << kSpeeds[change + 1] << " m/s";
+    result.times.push_back(settling_times(recorders[i], stride, result.commands));
   }
+  return result;
+}
+
+int settled_within_three_seconds(const Settling& s) {
+  int count = 0;
+  for (const auto& run : s.times) count += static_cast<int>(std::count_if(run.begin(), run.end(), [](double t) { return t <= 3.0; }));
+  return count;
+}
+
+TEST(StepChanges, TheBipedSettlesWithinThreeSecondsOfEachChange) {
+  const Settling s = settle("biped.toml", "", {});
+  ASSERT_EQ(s.falls, 0);
+  for (size_t run = 0; run < s.times.size(); ++run)
+    for (size_t change = 0; change < s.times[run].size(); ++change)
+      EXPECT_LE(s.times[run][change], 3.0) << "seed " << run + 1 << ", the change to " << s.commands[change] << " m/s";
+}
+
+// The 3D bound asked to hold its integral while the command ramps and to
+// slow down at 1.0 m/s^2 (README, Driving): 62 of the 80 changes settle
+// within 3 s (10, 20, 16 and 16 of 20), none falls; with the shipped file
+// (learning during the ramps, slowing at 0.5) 7 of 76, and 1 run of 20
+// fell. Bands: the measured counts give or take a few runs; the second
+// guards that the test still compares the two.
+TEST(StepChanges, TheBoundSettlesFasterWithItsIntegralHeldWhileTheCommandRamps) {
+  const Settling held = settle("quadruped3d.toml", "bound", {{"controller.track_integral_while_ramping", "false"},
+                                                             {"controller.track_deceleration", "1.0"}});
+  const Settling learning = settle("quadruped3d.toml", "bound", {});
+  std::printf("3D bound, changes settled within 3 s: %d of %zu held (%d falls), %d of %zu learning (%d falls)\n",
+              settled_within_three_seconds(held), 4 * held.times.size(), held.falls,
+              settled_within_three_seconds(learning), 4 * learning.times.size(), learning.falls);
+  EXPECT_EQ(held.falls, 0);
+  EXPECT_GE(settled_within_three_seconds(held), 55);
+  EXPECT_LE(settled_within_three_seconds(learning), 15);
 }
 
 }  // namespace

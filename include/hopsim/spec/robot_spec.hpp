@@ -76,6 +76,7 @@ struct ControllerSpec {
   double track_ki = 0;             // 1/s, integral gain on the speed error
   double track_integral_limit = 0; // m/s, bound of the integral, per axis
   double track_integral_limit_along = 0;  // m/s, a tighter bound of its component along the command's heading
+  bool track_integral_while_ramping = true;  // false: the integral holds while the followed command ramps
   double track_max_speed = 0;      // m/s, |v_des| limit in tracking mode
   double track_acceleration = 0;   // m/s^2, how fast the followed command moves to a new one
   double track_deceleration = 0;   // m/s^2, the same while the followed command slows down

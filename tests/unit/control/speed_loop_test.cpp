@@ -93,6 +93,22 @@ TEST(SpeedLoop, TrackingRampsTheCommandAndIntegratesTheError) {
   EXPECT_EQ(loop.integral().x(), gains.track_integral_limit);
 }
 
+TEST(SpeedLoop, AskedToTheIntegralHoldsWhileTheCommandRamps) {
+  // controller.track_integral_while_ramping = false (the bound's).
+  ControllerSpec gains = tracking_gains();
+  gains.track_integral_while_ramping = false;
+  SpeedLoop loop(gains, kStep);
+  const MotionCommand command = velocity_command({0.5, 0.0});  // the ramp reaches it in 100 steps
+  for (int i = 1; i < 100; ++i) {
+    const VelocityTargets t = loop.update(command, moving_at({0.0, 0.0}));
+    ASSERT_LT(t.desired.x(), 0.5) << "step " << i;
+    ASSERT_EQ(loop.integral(), Vec2::Zero()) << "step " << i;
+  }
+  // From the step the ramp ends on, it learns the error as before.
+  for (int i = 0; i < 10; ++i) loop.update(command, moving_at({0.0, 0.0}));
+  EXPECT_NEAR(loop.integral().x(), gains.track_ki * kStep * 0.5 * 10, 1e-12);
+}
+
 TEST(SpeedLoop, AtTheCommandedSpeedTheIntegralHolds) {
   SpeedLoop loop(tracking_gains(), kStep);
   const MotionCommand command = velocity_command({0.02, 0.0});  // the ramp reaches it in 4 steps
