@@ -175,6 +175,10 @@ QuadrupedController::Frame QuadrupedController::frame(const Estimate& e, Control
   const bool steers = targets.frame.steers();
   f.yaw_kp = steers ? gains_.steer_yaw_kp : gains_.yaw_kp;
   f.yaw_kd = steers ? gains_.steer_yaw_kd : gains_.yaw_kd;
+  // Stiffer about x in the trot after a pace: its rocking dies within 3
+  // strides. A stiffer rate term is no help: k4 1.25 times over fell 3 and
+  // 2 of 20 (the full torque on each standing leg is near its limit at 4 ms).
+  // Stiffer in the bound's turns, whose flights roll the pitching body (README, Driving).
   f.roll_k3 = leaving_pace_ ? gains_.k3_roll_after_pace
                             : gains_.k3 * (steers ? gains_.steer_roll_stiffness_scale : gains_.roll_stiffness_scale);
   return f;
@@ -235,10 +239,7 @@ void QuadrupedController::stand(const Estimate& e, const Frame& f, const Virtual
                              gains.k5),
       -gains.pitch_torque_limit, gains.pitch_torque_limit);
   if (axis_count_ == 2) {
-    // Stiffer about x in the trot after a pace: its rocking dies within 3
-    // strides. A stiffer rate term is no help: k4 1.25 times over fell 3 and
-    // 2 of 20 (the full torque on each standing leg is near its limit at 4 ms).
-    // Stiffer in the bound's turns, whose flights roll the pitching body (README, Driving).
+    // About x with the frame's roll stiffness (Frame::roll_k3).
     attitude[kAxisX] =
         stance_attitude_torque(e.angles.roll - tilt.roll, e.angle_rates.x(), -f.velocity.y(), f.roll_k3, gains.k4,
                                gains.kx5);

@@ -48,7 +48,7 @@ VelocityTargets SpeedLoop::update(const MotionCommand& command, const Estimate& 
   const Vec2 limit(std::min(gains_.track_integral_limit_along, gains_.track_integral_limit),
                    gains_.track_integral_limit);
   // A robot lags a ramping command; an integral that learns the lag as a
-  // shortfall overshoots once the ramp ends (the bound's; README, Driving).
+  // shortfall overshoots once the ramp ends (a bound does; README, Driving).
   if (gains_.track_integral_while_ramping || ramped_ == commanded)
     integral_ = speed_error_integral(integral_, ramped_, rotate_about_z(estimate.velocity.head<2>(), -heading),
                                      gains_.track_ki, step_, limit);

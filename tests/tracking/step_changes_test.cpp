@@ -89,7 +89,8 @@ Settling settle(const std::string& file, const std::string& gait, const std::vec
 
 int settled_within_three_seconds(const Settling& s) {
   int count = 0;
-  for (const auto& run : s.times) count += static_cast<int>(std::count_if(run.begin(), run.end(), [](double t) { return t <= 3.0; }));
+  for (const auto& run : s.times)
+    count += static_cast<int>(std::count_if(run.begin(), run.end(), [](double t) { return t <= 3.0; }));
   return count;
 }
 

@@ -68,7 +68,8 @@ class QuadrupedController final : public Controller {
     // steers (CommandFrame::steers), yaw_* for the thesis's heading 0.
     double yaw_kp = 0, yaw_kd = 0;  // N m/rad, N m s/rad
     // The stance roll servo's stiffness: k3 times steer_roll_stiffness_scale
-    // while steering, times roll_stiffness_scale otherwise, k3_roll_after_pace in the trot a switch out of the pace starts.
+    // while steering, times roll_stiffness_scale otherwise;
+    // k3_roll_after_pace in the trot a switch out of the pace starts.
     double roll_k3 = 0;  // N m/rad
   };
   // Whether a switch into a gait of one group may happen at this liftoff.

@@ -6,7 +6,8 @@
 // integral of the speed error moves the velocity the placement aims at until
 // the achieved mean speed is the command:
 //   v_ref = v_des + I,  dI/dt = ki (v_des - v),  each axis of I within +-limit
-// (along the heading within the tighter of its two limits).
+// (along the heading within the tighter of its two limits; held while the
+// followed command ramps when track_integral_while_ramping is false).
 // In the command's frame (the world's, unless it has a heading), so a monopod
 // that yaws keeps what it learnt and a turn carries it along. The command it
 // follows moves toward the requested one at a bounded acceleration: told

@@ -94,7 +94,7 @@ TEST(SpeedLoop, TrackingRampsTheCommandAndIntegratesTheError) {
 }
 
 TEST(SpeedLoop, AskedToTheIntegralHoldsWhileTheCommandRamps) {
-  // controller.track_integral_while_ramping = false (the bound's).
+  // controller.track_integral_while_ramping = false (true in every shipped file).
   ControllerSpec gains = tracking_gains();
   gains.track_integral_while_ramping = false;
   SpeedLoop loop(gains, kStep);
