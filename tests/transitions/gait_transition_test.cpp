@@ -163,16 +163,19 @@ TEST(GaitTransition, BoundToPace) {
 }
 // 2D: trot -> bound holds from its first stances, and no run falls (with
 // the trot's speed integral carried into the bound, 4 of 20 fell tracking);
-// bound -> trot does not fall and holds within 3.8 s (thesis) and 3.5 s
-// (tracking), but in thesis mode 2 of 20 stall (seeds 4 and 20: the trot's
-// hops shrink until a pair stands still; one of them never established).
+// bound -> trot does not fall and holds within 1.3 s (thesis) and 0.6 s
+// (tracking), the trot holding the pitch with controller.k3_pitch_after_bound
+// (with k3: 3.8 and 3.4 s, and 2 of 20 thesis runs stalled, seeds 4 and 20:
+// the trot's hops shrink until a pair stands still). In tracking mode 1 of
+// 20 stalls (seed 15: the stiff servo drives the first trot stances to 1.8
+// m/s, and a pair lands short of it; 1 of 40 against 3 with k3).
 TEST(GaitTransition, PlanarTrotToBound) {
   expect_transitions("quadruped2d.toml", "trot", "bound", false, 0, 0, 0);
   expect_transitions("quadruped2d.toml", "trot", "bound", true, 0, 0, 0);
 }
 TEST(GaitTransition, PlanarBoundToTrot) {
-  expect_transitions("quadruped2d.toml", "bound", "trot", false, 0, 1, 3.8, 2);
-  expect_transitions("quadruped2d.toml", "bound", "trot", true, 0, 0, 3.5);
+  expect_transitions("quadruped2d.toml", "bound", "trot", false, 0, 0, 0);
+  expect_transitions("quadruped2d.toml", "bound", "trot", true, 0, 0, 0, 1);
 }
 
 // Into and out of the pronk (issue 13 item 3). Out of it every new grouping
@@ -180,8 +183,8 @@ TEST(GaitTransition, PlanarBoundToTrot) {
 // holds from its first stance (0.28 s); from the pace and the bound it is
 // reached through a trot (Gait::enter_through and the pace's
 // leave_through) and holds within 1.2 s of that. What fails is
-// that trot, as in PlanarBoundToTrot above (the same seeds): 2 stalls in
-// 2D thesis mode (seeds 4 and 20; one never reaches the pronk).
+// that trot, as in PlanarBoundToTrot above (the same seed): 1 stall in
+// 2D tracking mode (seed 15; with k3 in that trot, 2 in thesis mode).
 TEST(GaitTransition, IntoThePronk) {
   for (const bool tracking : {false, true}) {
     expect_transitions("quadruped3d.toml", "trot", "pronk", tracking, 0, 0, 0);
@@ -190,8 +193,8 @@ TEST(GaitTransition, IntoThePronk) {
   }
   expect_transitions("quadruped3d.toml", "bound", "pronk", false, 0, 0, 0.7);
   expect_transitions("quadruped3d.toml", "bound", "pronk", true, 0, 0, 1.2);
-  expect_transitions("quadruped2d.toml", "bound", "pronk", false, 0, 1, 0.6, 2);
-  expect_transitions("quadruped2d.toml", "bound", "pronk", true, 0, 0, 1.0);
+  expect_transitions("quadruped2d.toml", "bound", "pronk", false, 0, 0, 0);
+  expect_transitions("quadruped2d.toml", "bound", "pronk", true, 0, 0, 0.6, 1);
 }
 TEST(GaitTransition, OutOfThePronk) {
   for (const bool tracking : {false, true}) {
@@ -232,18 +235,19 @@ int chain_failures(const std::string& file, const std::vector<std::string>& chai
 }
 
 // Measured falls + stalls: 3D 0 and 0 (with 12 stances of trot after the
-// pace and k3 in it, 0 and 2; with 20 stances, 1 and 0); 2D 1 stall
-// (thesis) and 2 stalls (tracking; 6 falls and 1 stall when the speed
-// loop's integral carried over a switch). The target is 0.
+// pace and k3 in it, 0 and 2; with 20 stances, 1 and 0); 2D 1 fall
+// (thesis, seed 10) and 1 stall (tracking; with k3 in the trot after the
+// bound, 1 and 2 stalls; 6 falls and 1 stall when the speed loop's integral
+// carried over a switch). The target is 0.
 TEST(GaitTransition, ChainsOfThreeSwitches) {
   EXPECT_LE(chain_failures("quadruped3d.toml", {"trot", "pace", "bound", "trot"}, false), 0);
   EXPECT_LE(chain_failures("quadruped3d.toml", {"trot", "pace", "bound", "trot"}, true), 0);
   EXPECT_LE(chain_failures("quadruped2d.toml", {"trot", "bound", "trot", "bound"}, false), 1);
-  EXPECT_LE(chain_failures("quadruped2d.toml", {"trot", "bound", "trot", "bound"}, true), 2);
+  EXPECT_LE(chain_failures("quadruped2d.toml", {"trot", "bound", "trot", "bound"}, true), 1);
 }
 
 // Chains through the pronk, switches 15 s apart. Measured falls + stalls:
-// none but 1 stall in 2D tracking mode (seed 18). With the speed loop's
+// none (with k3 in the 2D trot after the bound, 1 stall tracking). With the speed loop's
 // integral carried over each switch, 2 (3D) and 3 falls + 1 stall (2D)
 // fell in tracking mode 0.7-1.4 s after the pronk took over from the trot
 // that follows 15 s of bound.
@@ -253,7 +257,7 @@ TEST(GaitTransition, ChainsThroughThePronk) {
   EXPECT_LE(chain_failures("quadruped3d.toml", {"pronk", "pace", "pronk", "trot"}, false), 0);
   EXPECT_LE(chain_failures("quadruped3d.toml", {"pronk", "pace", "pronk", "trot"}, true), 0);
   EXPECT_LE(chain_failures("quadruped2d.toml", {"trot", "pronk", "bound", "pronk"}, false), 0);
-  EXPECT_LE(chain_failures("quadruped2d.toml", {"trot", "pronk", "bound", "pronk"}, true), 1);
+  EXPECT_LE(chain_failures("quadruped2d.toml", {"trot", "pronk", "bound", "pronk"}, true), 0);
 }
 
 }  // namespace

@@ -71,6 +71,8 @@ class QuadrupedController final : public Controller {
     // while steering, times roll_stiffness_scale otherwise;
     // k3_roll_after_pace in the trot a switch out of the pace starts.
     double roll_k3 = 0;  // N m/rad
+    // About y: k3, or k3_pitch_after_bound in the trot a switch out of the bound starts.
+    double pitch_k3 = 0;  // N m/rad
   };
   // Whether a switch into a gait of one group may happen at this liftoff.
   bool can_fly_into(const Estimate& e, const Gait& gait) const;
@@ -109,6 +111,7 @@ class QuadrupedController final : public Controller {
   int then_after_stances_ = 0;  // stances of it before then
   int axis_count_;  // 1 in 2D (about y only), 2 in 3D
   LegStateMachine machine_;
+  bool leaving_bound_ = false;  // the gait in force is the trot a switch out of the bound started
   bool leaving_pace_ = false;  // the gait in force is the trot a switch out of the pace started
   // A gait of one group: standing last step, its stances, and its legs'
   // world angle at this stance's touchdown (the tilt servo's swing is from it).

@@ -384,32 +384,52 @@ TEST(GaitSwitch, ThePaceLeavesForTheBoundThroughATrot) {
   }
 }
 
+// The first trot pair's outputs as it lands tilted 0.05 rad about `axis`:
+// in the trot a switch out of `from` starts, and in a trot run from the start.
+struct TrotAfterSwitch {
+  ControllerOutput switched, fresh;
+};
+TrotAfterSwitch trot_after_switch(const RobotSpec& spec, const std::string& from, int axis) {
+  const Gait &old_gait = gait_named(from), &trot = gait_named("trot");
+  QuadrupedController after(spec, MotionCommand{}, old_gait);
+  after.request_gait("trot");
+  Estimate standing = airborne(spec, old_gait);
+  land(standing, old_gait, 0);
+  step(after, standing);
+  EXPECT_EQ(step(after, airborne(spec, old_gait)), trot.groups);
+  QuadrupedController trotting(spec, MotionCommand{}, trot);
+  Estimate tilted = airborne(spec, trot);
+  land(tilted, trot, 0);
+  (axis == kAxisX ? tilted.angles.roll : tilted.angles.pitch) = 0.05;
+  TrotAfterSwitch out{after.update(tilted), trotting.update(tilted)};
+  EXPECT_EQ(out.switched.trace.leg_state, out.fresh.trace.leg_state);
+  return out;
+}
+
 TEST(GaitSwitch, TheTrotAfterAPaceHoldsTheRollStiffer) {
   // controller.k3_roll_after_pace: the pace's rocking goes on into the trot.
   const RobotSpec spec = test::shipped_robot("quadruped3d.toml", {}, "pace");
   ASSERT_NE(spec.controller.k3_roll_after_pace, spec.controller.k3);
-  const Gait &pace = gait_named("pace"), &trot = gait_named("trot");
-  QuadrupedController after_pace(spec, MotionCommand{}, pace);
-  after_pace.request_gait("trot");
-  Estimate standing = airborne(spec, pace);
-  land(standing, pace, 0);
-  step(after_pace, standing);
-  ASSERT_EQ(step(after_pace, airborne(spec, pace)), trot.groups);
-  QuadrupedController trotting(spec, MotionCommand{}, trot);
-  // Both land their first trot pair rolled 0.05 rad.
-  Estimate rolled = airborne(spec, trot);
-  land(rolled, trot, 0);
-  rolled.angles.roll = 0.05;
-  const ControllerOutput switched = after_pace.update(rolled), fresh = trotting.update(rolled);
-  ASSERT_EQ(switched.trace.leg_state, fresh.trace.leg_state);
-  for (int leg : trot.groups[0]) {
-    EXPECT_NEAR(switched.command.legs[leg].hip_torque[kAxisX] - fresh.command.legs[leg].hip_torque[kAxisX],
+  const TrotAfterSwitch t = trot_after_switch(spec, "pace", kAxisX);
+  for (int leg : gait_named("trot").groups[0]) {
+    EXPECT_NEAR(t.switched.command.legs[leg].hip_torque[kAxisX] - t.fresh.command.legs[leg].hip_torque[kAxisX],
                 (spec.controller.k3_roll_after_pace - spec.controller.k3) * 0.05, 1e-9)
         << "leg " << leg;
-    EXPECT_NEAR(switched.command.legs[leg].hip_torque[kAxisY], fresh.command.legs[leg].hip_torque[kAxisY], 1e-9)
+    EXPECT_NEAR(t.switched.command.legs[leg].hip_torque[kAxisY], t.fresh.command.legs[leg].hip_torque[kAxisY], 1e-9)
         << "only about x";
   }
   // The next switch (to the bound) ends it: tested by the transitions' ensembles.
+}
+
+TEST(GaitSwitch, TheTrotAfterABoundHoldsThePitchStiffer) {
+  // controller.k3_pitch_after_bound: the 2D bound's pitching goes on into the trot.
+  const RobotSpec spec = test::shipped_robot("quadruped2d.toml", {}, "bound");
+  ASSERT_NE(spec.controller.k3_pitch_after_bound, spec.controller.k3);
+  const TrotAfterSwitch t = trot_after_switch(spec, "bound", kAxisY);
+  for (int leg : gait_named("trot").groups[0])
+    EXPECT_NEAR(t.switched.command.legs[leg].hip_torque[kAxisY] - t.fresh.command.legs[leg].hip_torque[kAxisY],
+                (spec.controller.k3_pitch_after_bound - spec.controller.k3) * 0.05, 1e-9)
+        << "leg " << leg;
 }
 
 // --adapt-to-ground (control/ground_adaptation.hpp): the trot standing on
