@@ -186,6 +186,8 @@ QuadrupedController::Frame QuadrupedController::frame(const Estimate& e, Control
   // Stiffer about y in the trot after a 2D bound: its pitching dies within 3
   // strides and fewer trots stall (in 3D it is no help: k3 there).
   f.pitch_k3 = leaving_bound_ ? gains_.k3_pitch_after_bound : gains_.k3;
+  f.pitch_torque_limit = targets.tracking ? std::min(gains_.pitch_torque_limit, gains_.track_pitch_torque_limit)
+                                          : gains_.pitch_torque_limit;
   return f;
 }
 
@@ -242,7 +244,7 @@ void QuadrupedController::stand(const Estimate& e, const Frame& f, const Virtual
   attitude[kAxisY] = std::clamp(
       stance_attitude_torque(e.angles.pitch - tilt.pitch, e.angle_rates.y(), f.velocity.x(), f.pitch_k3, gains.k4,
                              gains.k5),
-      -gains.pitch_torque_limit, gains.pitch_torque_limit);
+      -f.pitch_torque_limit, f.pitch_torque_limit);
   if (axis_count_ == 2) {
     // About x with the frame's roll stiffness (Frame::roll_k3).
     attitude[kAxisX] =

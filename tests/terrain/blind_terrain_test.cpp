@@ -25,6 +25,7 @@ struct Robot {
   const char* gait;
   double speed;  // m/s, its running speed (the push and speed studies')
   bool adapt_to_ground = false;  // --adapt-to-ground (still blind: it knows only its own footholds)
+  std::vector<Override> overrides = {};  // robot-file keys set apart from the shipped file
 };
 
 struct Figures {
@@ -38,6 +39,7 @@ double duration_for(const Robot& robot) { return 23.0 / robot.speed + 3; }
 Figures run_blind(const Robot& robot, const std::string& terrain_file, double scale) {
   std::vector<Override> overrides = {{"controller.track", "true"}};
   if (robot.adapt_to_ground) overrides.push_back({"controller.adapt_to_ground", "true"});  // a quadruped key
+  overrides.insert(overrides.end(), robot.overrides.begin(), robot.overrides.end());
   const RobotSpec spec = test::shipped_robot(robot.file, overrides, robot.gait);
   const auto terrain = std::make_shared<const Terrain>(
       load_terrain(std::string(HOPSIM_SOURCE_DIR) + "/robots/terrain/" + terrain_file).scaled(scale), spec.dim);
@@ -96,6 +98,14 @@ TEST(BlindTerrain, Quadruped3DPace) { expect_blind({"quadruped3d.toml", "pace", 
 TEST(BlindTerrain, Quadruped3DBound) { expect_blind({"quadruped3d.toml", "bound", 1.0}, {0, 0, 3, 3, 14}); }
 TEST(BlindTerrain, Quadruped2DTrot) {
   expect_blind({"quadruped2d.toml", "trot", 1.0}, {3, 0, 0, 8, 0}, {3, 0, 20, 2, 2});
+}
+// The 3D trot with its stance pitch torque held within 150 N m in tracking
+// mode (controller.track_pitch_torque_limit; inf in the shipped file): the
+// descent falls 0 against 9, the step down 0 against 1, the rest as shipped
+// (README, Driving).
+TEST(BlindTerrain, Quadruped3DTrotWithItsPitchTorqueLimited) {
+  expect_blind({"quadruped3d.toml", "trot", 1.0, false, {{"controller.track_pitch_torque_limit", "150"}}},
+               {2, 0, 16, 0, 2}, {0, 0, 1, 0, 0});
 }
 // --adapt-to-ground (control/ground_adaptation.hpp), the trot's: the body
 // parallel to its last footholds and a liftoff speed servo. Falls and stalls

@@ -120,5 +120,23 @@ TEST(StepChanges, TheBoundSettlesFasterWithItsIntegralHeldWhileTheCommandRamps) 
   EXPECT_LE(settled_within_three_seconds(learning), 15);
 }
 
+// The 3D trot asked to limit its stance pitch torque in tracking mode
+// (controller.track_pitch_torque_limit 150 N m) and to place its feet with
+// k6 0.12 (README, Driving): its stride speeds wander less, and more changes
+// settle. Measured: 37 of 80 within 3 s (17, 5, 15 and 0 of 20), none
+// falls; shipped 5 of 80. Bands: the measured counts give or take a few
+// runs; the second guards that the test still compares the two.
+TEST(StepChanges, TheTrotSettlesMoreOftenWithItsPitchTorqueLimited) {
+  const Settling limited = settle("quadruped3d.toml", "trot", {{"controller.track_pitch_torque_limit", "150"},
+                                                               {"controller.k6", "0.12"}});
+  const Settling shipped = settle("quadruped3d.toml", "trot", {});
+  std::printf("3D trot, changes settled within 3 s: %d of %zu limited (%d falls), %d of %zu shipped (%d falls)\n",
+              settled_within_three_seconds(limited), 4 * limited.times.size(), limited.falls,
+              settled_within_three_seconds(shipped), 4 * shipped.times.size(), shipped.falls);
+  EXPECT_EQ(limited.falls, 0);
+  EXPECT_GE(settled_within_three_seconds(limited), 30);
+  EXPECT_LE(settled_within_three_seconds(shipped), 12);
+}
+
 }  // namespace
 }  // namespace hopsim

@@ -73,6 +73,9 @@ class QuadrupedController final : public Controller {
     double roll_k3 = 0;  // N m/rad
     // About y: k3, or k3_pitch_after_bound in the trot a switch out of the bound starts.
     double pitch_k3 = 0;  // N m/rad
+    // The stance torque about y saturates here: pitch_torque_limit, and in
+    // tracking mode track_pitch_torque_limit too.
+    double pitch_torque_limit = 0;  // N m
   };
   // Whether a switch into a gait of one group may happen at this liftoff.
   bool can_fly_into(const Estimate& e, const Gait& gait) const;

@@ -62,6 +62,7 @@ struct ControllerSpec {
   double steer_yaw_kd = 0;   // N m s/rad, quadruped: the same while the command steers
   double steer_roll_stiffness_scale = 1;  // quadruped 3D: the same while the command steers
   double pitch_torque_limit = 0;  // N m, quadruped: stance attitude torque about y saturates here (inf: none)
+  double track_pitch_torque_limit = 0;  // N m, quadruped: the same in tracking mode, where the lower of the two holds
   // The pronk (quadruped, a gait of one group; control/pronk_laws.hpp).
   double pronk_stiffness = 0;   // N/m, each standing leg a spring about its full length
   double pronk_thrust = 0;      // N, extra push while a standing leg extends

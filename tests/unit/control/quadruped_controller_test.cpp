@@ -282,6 +282,27 @@ TEST(QuadrupedController, TheBoundHoldsItsRollStifferWhileItSteers) {
   }
 }
 
+TEST(QuadrupedController, TrackingAlsoHoldsThePitchTorqueWithinItsOwnLimit) {
+  // controller.track_pitch_torque_limit: in tracking mode the stance torque
+  // about y saturates there too; thesis mode keeps pitch_torque_limit (inf).
+  const std::vector<Override> limited = {{"controller.track_pitch_torque_limit", "150"}};
+  const RobotSpec thesis = test::shipped_robot("quadruped3d.toml", limited, "trot");
+  std::vector<Override> tracking_overrides = limited;
+  tracking_overrides.push_back({"controller.track", "true"});
+  const RobotSpec tracking = test::shipped_robot("quadruped3d.toml", tracking_overrides, "trot");
+  const Gait& trot = gait_named("trot");
+  // A standing pair pitched 0.5 rad at rest asks k3 * 0.5 = 400 N m.
+  Estimate pitched = airborne(thesis, trot);
+  land(pitched, trot, 0);
+  pitched.angles.pitch = 0.5;
+  QuadrupedController unlimited(thesis, MotionCommand{}, trot), saturated(tracking, MotionCommand{}, trot);
+  const ControllerOutput asked = unlimited.update(pitched), held = saturated.update(pitched);
+  for (int leg : trot.groups[0]) {
+    EXPECT_NEAR(std::abs(asked.command.legs[leg].hip_torque[kAxisY]), thesis.controller.k3 * 0.5, 1e-9) << "leg " << leg;
+    EXPECT_NEAR(std::abs(held.command.legs[leg].hip_torque[kAxisY]), 150, 1e-9) << "leg " << leg;
+  }
+}
+
 // Gait switches (issue 13): asked for at any time, made at the next liftoff.
 struct Switching {
   RobotSpec spec = test::shipped_robot("quadruped3d.toml");
