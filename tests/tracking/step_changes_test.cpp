@@ -94,6 +94,20 @@ int settled_within_three_seconds(const Settling& s) {
   return count;
 }
 
+// An option against the shipped file: with it at least `at_least` changes
+// settle within 3 s and no run falls; shipped, at most `shipped_at_most`.
+void expect_settles_more_often(const std::string& robot, const std::string& file, const std::string& gait,
+                               const std::vector<Override>& option, int at_least, int shipped_at_most) {
+  const Settling asked = settle(file, gait, option);
+  const Settling shipped = settle(file, gait, {});
+  std::printf("%s, changes settled within 3 s: %d of %zu with the option (%d falls), %d of %zu shipped (%d falls)\n",
+              robot.c_str(), settled_within_three_seconds(asked), 4 * asked.times.size(), asked.falls,
+              settled_within_three_seconds(shipped), 4 * shipped.times.size(), shipped.falls);
+  EXPECT_EQ(asked.falls, 0);
+  EXPECT_GE(settled_within_three_seconds(asked), at_least);
+  EXPECT_LE(settled_within_three_seconds(shipped), shipped_at_most);
+}
+
 TEST(StepChanges, TheBipedSettlesWithinThreeSecondsOfEachChange) {
   const Settling s = settle("biped.toml", "", {});
   ASSERT_EQ(s.falls, 0);
@@ -109,15 +123,9 @@ TEST(StepChanges, TheBipedSettlesWithinThreeSecondsOfEachChange) {
 // fell. Bands: the measured counts give or take a few runs; the second
 // guards that the test still compares the two.
 TEST(StepChanges, TheBoundSettlesFasterWithItsIntegralHeldWhileTheCommandRamps) {
-  const Settling held = settle("quadruped3d.toml", "bound", {{"controller.track_integral_while_ramping", "false"},
-                                                             {"controller.track_deceleration", "1.0"}});
-  const Settling learning = settle("quadruped3d.toml", "bound", {});
-  std::printf("3D bound, changes settled within 3 s: %d of %zu held (%d falls), %d of %zu learning (%d falls)\n",
-              settled_within_three_seconds(held), 4 * held.times.size(), held.falls,
-              settled_within_three_seconds(learning), 4 * learning.times.size(), learning.falls);
-  EXPECT_EQ(held.falls, 0);
-  EXPECT_GE(settled_within_three_seconds(held), 55);
-  EXPECT_LE(settled_within_three_seconds(learning), 15);
+  expect_settles_more_often("3D bound", "quadruped3d.toml", "bound",
+                            {{"controller.track_integral_while_ramping", "false"}, {"controller.track_deceleration", "1.0"}},
+                            55, 15);
 }
 
 // The 3D trot asked to limit its stance pitch torque in tracking mode
@@ -127,15 +135,8 @@ TEST(StepChanges, TheBoundSettlesFasterWithItsIntegralHeldWhileTheCommandRamps) 
 // falls; shipped 5 of 80. Bands: the measured counts give or take a few
 // runs; the second guards that the test still compares the two.
 TEST(StepChanges, TheTrotSettlesMoreOftenWithItsPitchTorqueLimited) {
-  const Settling limited = settle("quadruped3d.toml", "trot", {{"controller.track_pitch_torque_limit", "150"},
-                                                               {"controller.k6", "0.12"}});
-  const Settling shipped = settle("quadruped3d.toml", "trot", {});
-  std::printf("3D trot, changes settled within 3 s: %d of %zu limited (%d falls), %d of %zu shipped (%d falls)\n",
-              settled_within_three_seconds(limited), 4 * limited.times.size(), limited.falls,
-              settled_within_three_seconds(shipped), 4 * shipped.times.size(), shipped.falls);
-  EXPECT_EQ(limited.falls, 0);
-  EXPECT_GE(settled_within_three_seconds(limited), 30);
-  EXPECT_LE(settled_within_three_seconds(shipped), 12);
+  expect_settles_more_often("3D trot", "quadruped3d.toml", "trot",
+                            {{"controller.track_pitch_torque_limit", "150"}, {"controller.k6", "0.12"}}, 30, 12);
 }
 
 }  // namespace
