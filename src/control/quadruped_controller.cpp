@@ -237,8 +237,9 @@ void QuadrupedController::stand(const Estimate& e, const Frame& f, const Virtual
   // Eq. 5.15/5.16, the full torque on each standing leg (SPEC 5 change (c));
   // about x with roll and -v_y (SPEC 2's sign convention) and its own speed
   // gain k_x5 (k5 v is positive feedback; about x it only adds lateral drift).
-  // About y it saturates at pitch_torque_limit: the rate term's answer to a
-  // landing impact is a ground force that yaws a group standing off-centre.
+  // About y it saturates at the frame's limit (Frame::pitch_torque_limit):
+  // the rate term's answer to a landing impact is a ground force that yaws a
+  // group standing off-centre, and in the trot it jolts the speed.
   const BodyTilt tilt = stance_tilt(e);
   AxisPair attitude{};
   attitude[kAxisY] = std::clamp(
