@@ -138,6 +138,15 @@ TEST(StepChanges, TheTrotSettlesMoreOftenWithItsPitchTorqueLimited) {
   expect_settles_more_often("3D trot", "quadruped3d.toml", "trot",
                             {{"controller.track_pitch_torque_limit", "150"}, {"controller.k6", "0.12"}}, 30, 12);
 }
+// The 2D trot with the same two and slowing down at 1.0 m/s^2: 63 of 80
+// (13, 15, 20 and 15 of 20), none falls; shipped 10 of 80 (1, 2, 7, 0).
+TEST(StepChanges, ThePlanarTrotSettlesMostChangesWithItsPitchTorqueLimited) {
+  expect_settles_more_often("2D trot", "quadruped2d.toml", "trot",
+                            {{"controller.track_pitch_torque_limit", "150"},
+                             {"controller.k6", "0.12"},
+                             {"controller.track_deceleration", "1.0"}},
+                            55, 15);
+}
 
 }  // namespace
 }  // namespace hopsim
