@@ -98,9 +98,8 @@ std::optional<std::vector<std::vector<int>>> QuadrupedController::regroup(const 
   }
   if (next->groups.size() == 1 && !can_fly_into(e, *next)) return std::nullopt;
   // The pace's rocking and the bound's pitching go on into the trot they
-  // switch to (README, Gait transitions).
-  leaving_pace_ = gait_.rocking_axis == Gait::RockingAxis::Roll;
-  leaving_bound_ = gait_.rocking_axis == Gait::RockingAxis::Pitch && next->rocking_axis == Gait::RockingAxis::Diagonal;
+  // switch to (README, Gait transitions); a pace always leaves through one.
+  carried_rocking_ = next->rocking_axis == Gait::RockingAxis::Diagonal ? gait_.rocking_axis : Gait::RockingAxis::None;
   gait_ = *next;
   then_gait_ = then;
   then_after_stances_ = then_stances;
@@ -181,11 +180,12 @@ QuadrupedController::Frame QuadrupedController::frame(const Estimate& e, Control
   // strides. A stiffer rate term is no help: k4 1.25 times over fell 3 and
   // 2 of 20 (the full torque on each standing leg is near its limit at 4 ms).
   // Stiffer in the bound's turns, whose flights roll the pitching body (README, Driving).
-  f.roll_k3 = leaving_pace_ ? gains_.k3_roll_after_pace
-                            : gains_.k3 * (steers ? gains_.steer_roll_stiffness_scale : gains_.roll_stiffness_scale);
+  f.roll_k3 = carried_rocking_ == Gait::RockingAxis::Roll
+                  ? gains_.k3_roll_after_pace
+                  : gains_.k3 * (steers ? gains_.steer_roll_stiffness_scale : gains_.roll_stiffness_scale);
   // Stiffer about y in the trot after a 2D bound: its pitching dies within 3
   // strides and fewer trots stall (in 3D it is no help: k3 there).
-  f.pitch_k3 = leaving_bound_ ? gains_.k3_pitch_after_bound : gains_.k3;
+  f.pitch_k3 = carried_rocking_ == Gait::RockingAxis::Pitch ? gains_.k3_pitch_after_bound : gains_.k3;
   f.pitch_torque_limit = targets.tracking ? std::min(gains_.pitch_torque_limit, gains_.track_pitch_torque_limit)
                                           : gains_.pitch_torque_limit;
   return f;

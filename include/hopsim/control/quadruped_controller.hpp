@@ -114,8 +114,9 @@ class QuadrupedController final : public Controller {
   int then_after_stances_ = 0;  // stances of it before then
   int axis_count_;  // 1 in 2D (about y only), 2 in 3D
   LegStateMachine machine_;
-  bool leaving_bound_ = false;  // the gait in force is the trot a switch out of the bound started
-  bool leaving_pace_ = false;  // the gait in force is the trot a switch out of the pace started
+  // The rocking the gait in force carries over: the pace's (Roll) or the
+  // bound's (Pitch) in the trot a switch out of it started; else None.
+  Gait::RockingAxis carried_rocking_ = Gait::RockingAxis::None;
   // A gait of one group: standing last step, its stances, and its legs'
   // world angle at this stance's touchdown (the tilt servo's swing is from it).
   bool standing_together_ = false;
