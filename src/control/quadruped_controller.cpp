@@ -101,6 +101,7 @@ std::optional<std::vector<std::vector<int>>> QuadrupedController::regroup(const 
   // switch to (README, Gait transitions); a pace always leaves through one.
   carried_rocking_ = next->rocking_axis == Gait::RockingAxis::Diagonal ? gait_.rocking_axis : Gait::RockingAxis::None;
   gait_ = *next;
+  switched_gait_ = true;
   then_gait_ = then;
   then_after_stances_ = then_stances;
   requested_gait_.clear();
@@ -147,8 +148,10 @@ ControllerOutput QuadrupedController::update(const Estimate& e) {
   }
   const VirtualLeg& active = virtual_legs_[machine_.active_leg()];
   const VirtualLeg& resting = virtual_legs_[machine_.resting_leg()];
-  for (int g = 0; g < e.virtual_leg_count; ++g)
+  for (int g = 0; g < e.virtual_leg_count; ++g) {
     if (e.virtual_legs[g].edge.liftoff) liftoff_servo_.liftoff(e.velocity.z());
+    if (e.virtual_legs[g].edge.touchdown) touchdown_height_ = e.position.z();
+  }
 
   ControllerOutput output;
   output.trace.leg_state = machine_.state_number();
@@ -215,6 +218,15 @@ void QuadrupedController::fly(const Estimate& e, const Frame& f, const VirtualLe
                               ControllerOutput& out) const {
   const ControllerSpec& gains = gains_;
   const AxisPair target = placement_targets(e, f, group, out);
+  // After a switch, a weak hop lands shorter (the pronk's slider servo); in a
+  // run of one gait the thesis's flight law alone (README, Gait transitions).
+  // The body's apex against its height at the last touchdown, of either
+  // group: how far the whole body falls into this stance.
+  std::optional<double> landing_length;
+  if (switched_gait_ && gains.landing_clearance > 0 && e.velocity.z() < 0 && touchdown_height_)
+    landing_length = landing_slider_length(
+        ballistic_apex(e.position.z(), e.velocity.z(), -spec_.world.gravity) - *touchdown_height_,
+        gains.landing_clearance, spec_.slider.upper_stop, spec_.slider.middle_stop + kLandingStroke);
   for (int leg : group.legs) {
     const LegEstimate& in = e.legs[leg];
     LegCommand& c = out.command.legs[leg];
@@ -226,6 +238,10 @@ void QuadrupedController::fly(const Estimate& e, const Frame& f, const VirtualLe
     c.slider_force = std::min(active_flight_slider_force(e.velocity.z(), in.slider_position, gains.ks,
                                                          spec_.slider.upper_stop, gains.retraction_force),
                               gains.flight_force_limit);
+    if (landing_length && *landing_length < spec_.slider.upper_stop)
+      c.slider_force = std::clamp(leg_servo_torque(in.slider_position, *landing_length, in.slider_velocity,
+                                                   gains.pronk_landing_kp, gains.pronk_landing_kd),
+                                  -gains.flight_force_limit, gains.flight_force_limit);
   }
 }
 

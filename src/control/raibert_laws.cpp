@@ -45,6 +45,14 @@ double active_flight_slider_force(double body_vertical_velocity, double slider_p
   return body_vertical_velocity < 0 ? ks * (slider_position + max_position) : retraction_force;
 }
 
+double landing_slider_length(double apex_above_touchdown, double clearance, double max_position,
+                             double min_position) {
+  const double shortfall = std::max(0.0, clearance - apex_above_touchdown);
+  return std::max(min_position, max_position - shortfall);
+}
+
+double ballistic_apex(double z, double vz, double g) { return z + vz * vz / (2 * g); }
+
 double active_stance_slider_force(double slider_position, double slider_velocity, double ks,
                                   double max_position, double extension_force) {
   return ks * (slider_position + max_position) + (slider_velocity >= 0 ? extension_force : 0.0);

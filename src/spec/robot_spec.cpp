@@ -134,6 +134,10 @@ const std::vector<RobotKey>& robot_schema() {
       {{"controller.k3_pitch_after_bound", Number, "N m/rad",
         "stance pitch stiffness of the trot a switch out of the bound starts (k3 about y in it)", non_negative(),
         kStiffness}, kVirtualLegs, HOPSIM_FIELD(double, controller.k3_pitch_after_bound)},
+      {{"controller.landing_clearance", Number, "m",
+        "after a gait switch: a pair whose body apex is less than this above the body's height at the last "
+        "touchdown lands with its sliders shorter by the shortfall (pronk_landing_kp/kd's servo); 0: off",
+        non_negative(), closed(0, 1)}, kVirtualLegs, HOPSIM_FIELD(double, controller.landing_clearance)},
       {{"controller.yaw_kp", Number, "N m/rad", "stance yaw servo stiffness", non_negative(), kStiffness}, kVirtualLegs,
        HOPSIM_FIELD(double, controller.yaw_kp)},
       {{"controller.yaw_kd", Number, "N m s/rad", "stance yaw servo damping", non_negative(), kDamping}, kVirtualLegs,

@@ -4,6 +4,9 @@
 // in tracking mode at 1.0 m/s; 20 perturbed runs each, the switch at 10 s
 // plus a seeded phase of up to 1 s (about three hops), 30 s after it.
 // Measured with these runs (README, Gait transitions): see each test.
+// After a switch a weak hop lands shorter (controller.landing_clearance,
+// 0.025 m): over these rows with 80 seeds each (3680 runs) 1 run fell or
+// stalled, against 43 without it.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -125,14 +128,14 @@ void expect_transitions(const std::string& file, const std::string& from, const 
   EXPECT_LE(f.established_max_s, std::max(kThreeStrides, measured_established_s));
 }
 
-// From the trot: the new pairs hold from their first stances (0.29 s), no
-// fall in 3D but one thesis bound (seed 6).
+// From the trot: the new pairs hold from their first stances (0.29 s), and
+// no run falls (without the landing clearance one thesis bound fell, seed 6).
 TEST(GaitTransition, TrotToPace) {
   expect_transitions("quadruped3d.toml", "trot", "pace", false, 0, 0, 0);
   expect_transitions("quadruped3d.toml", "trot", "pace", true, 0, 0, 0);
 }
 TEST(GaitTransition, TrotToBound) {
-  expect_transitions("quadruped3d.toml", "trot", "bound", false, 1, 0, 0);
+  expect_transitions("quadruped3d.toml", "trot", "bound", false, 0, 0, 0);
   expect_transitions("quadruped3d.toml", "trot", "bound", true, 0, 0, 0);
 }
 // Out of the pace its side-to-side rocking lands the new pairs a foot at a
@@ -149,52 +152,54 @@ TEST(GaitTransition, PaceToBound) {
   expect_transitions("quadruped3d.toml", "pace", "bound", false, 0, 0, 0);
   expect_transitions("quadruped3d.toml", "pace", "bound", true, 0, 0, 0);
 }
-// Out of the bound: its pitching swing dies within 1.4 s for the trot in
-// thesis mode and 3.4 s in tracking mode, where the trot starts short of
-// speed (the speed loop's integral starts again at a switch), and within
-// 1.8 and 2.0 s for the pace, where 1 of 20 falls tracking (seed 12).
+// Out of the bound: its pitching swing dies within 2.6 s for the trot in
+// thesis mode and 2.5 s in tracking mode, over the three strides (without
+// the landing clearance 1.4 and 3.4 s: the slowest runs differ), and within
+// 1.4 and 2.0 s for the pace, where no run falls (without it 1 of 20
+// tracking, seed 12).
 TEST(GaitTransition, BoundToTrot) {
-  expect_transitions("quadruped3d.toml", "bound", "trot", false, 0, 0, 1.4);
-  expect_transitions("quadruped3d.toml", "bound", "trot", true, 0, 0, 3.4);
+  expect_transitions("quadruped3d.toml", "bound", "trot", false, 0, 0, 2.6);
+  expect_transitions("quadruped3d.toml", "bound", "trot", true, 0, 0, 2.5);
 }
 TEST(GaitTransition, BoundToPace) {
-  expect_transitions("quadruped3d.toml", "bound", "pace", false, 0, 0, 1.8);
-  expect_transitions("quadruped3d.toml", "bound", "pace", true, 1, 0, 2.0);
+  expect_transitions("quadruped3d.toml", "bound", "pace", false, 0, 0, 1.4);
+  expect_transitions("quadruped3d.toml", "bound", "pace", true, 0, 0, 2.0);
 }
 // 2D: trot -> bound holds from its first stances, and no run falls (with
 // the trot's speed integral carried into the bound, 4 of 20 fell tracking);
 // bound -> trot does not fall and holds within 1.3 s (thesis) and 0.6 s
 // (tracking), the trot holding the pitch with controller.k3_pitch_after_bound
 // (with k3: 3.8 and 3.4 s, and 2 of 20 thesis runs stalled, seeds 4 and 20:
-// the trot's hops shrink until a pair stands still). In tracking mode 1 of
-// 20 stalls (seed 15: the stiff servo drives the first trot stances to 1.8
-// m/s, and a pair lands short of it; 1 of 40 against 3 with k3).
+// the trot's hops shrink until a pair stands still). In tracking mode no
+// run stalls (without the landing clearance 1 of 20, seed 15: the stiff
+// servo drives the first trot stances to 1.8 m/s, then a pair lands from a
+// weak hop at its stops and stands).
 TEST(GaitTransition, PlanarTrotToBound) {
   expect_transitions("quadruped2d.toml", "trot", "bound", false, 0, 0, 0);
   expect_transitions("quadruped2d.toml", "trot", "bound", true, 0, 0, 0);
 }
 TEST(GaitTransition, PlanarBoundToTrot) {
   expect_transitions("quadruped2d.toml", "bound", "trot", false, 0, 0, 0);
-  expect_transitions("quadruped2d.toml", "bound", "trot", true, 0, 0, 0, 1);
+  expect_transitions("quadruped2d.toml", "bound", "trot", true, 0, 0, 0);
 }
 
 // Into and out of the pronk (issue 13 item 3). Out of it every new grouping
 // holds within 0.36 s and no run falls. Into it from the trot the pronk
 // holds from its first stance (0.28 s); from the pace and the bound it is
 // reached through a trot (Gait::enter_through and the pace's
-// leave_through) and holds within 1.2 s of that. What fails is
-// that trot, as in PlanarBoundToTrot above (the same seed): 1 stall in
-// 2D tracking mode (seed 15; with k3 in that trot, 2 in thesis mode).
+// leave_through) and holds within 0.31 s of that. No run falls or stalls
+// (without the landing clearance, 1 stall in the trot in 2D tracking mode,
+// seed 15, as in PlanarBoundToTrot above).
 TEST(GaitTransition, IntoThePronk) {
   for (const bool tracking : {false, true}) {
     expect_transitions("quadruped3d.toml", "trot", "pronk", tracking, 0, 0, 0);
     expect_transitions("quadruped3d.toml", "pace", "pronk", tracking, 0, 0, 0);
     expect_transitions("quadruped2d.toml", "trot", "pronk", tracking, 0, 0, 0);
   }
-  expect_transitions("quadruped3d.toml", "bound", "pronk", false, 0, 0, 0.7);
-  expect_transitions("quadruped3d.toml", "bound", "pronk", true, 0, 0, 1.2);
+  expect_transitions("quadruped3d.toml", "bound", "pronk", false, 0, 0, 0.4);
+  expect_transitions("quadruped3d.toml", "bound", "pronk", true, 0, 0, 0.3);
   expect_transitions("quadruped2d.toml", "bound", "pronk", false, 0, 0, 0);
-  expect_transitions("quadruped2d.toml", "bound", "pronk", true, 0, 0, 0.6, 1);
+  expect_transitions("quadruped2d.toml", "bound", "pronk", true, 0, 0, 0.3);
 }
 TEST(GaitTransition, OutOfThePronk) {
   for (const bool tracking : {false, true}) {
@@ -234,16 +239,18 @@ int chain_failures(const std::string& file, const std::vector<std::string>& chai
   return falls + stalls;
 }
 
-// Measured falls + stalls: 3D 0 and 0 (with 12 stances of trot after the
-// pace and k3 in it, 0 and 2; with 20 stances, 1 and 0); 2D 1 fall
-// (thesis, seed 10) and 1 stall (tracking; with k3 in the trot after the
-// bound, 1 and 2 stalls; 6 falls and 1 stall when the speed loop's integral
-// carried over a switch). The target is 0.
+// Measured falls + stalls: 3D 0 in thesis mode and 1 fall tracking (seed 8:
+// the trot after the bound lands its pairs a foot at a time, pitched 10
+// degrees, and spins about yaw); 2D 0 and 0. Without the landing clearance
+// 3D 0 and 0, 2D 1 fall (thesis, seed 10) and 1 stall (tracking); earlier,
+// with 12 stances of trot after the pace and k3 in it, 3D 0 and 2; with k3
+// in the 2D trot after the bound, 1 and 2 stalls; 6 falls and 1 stall when
+// the speed loop's integral carried over a switch. The target is 0.
 TEST(GaitTransition, ChainsOfThreeSwitches) {
   EXPECT_LE(chain_failures("quadruped3d.toml", {"trot", "pace", "bound", "trot"}, false), 0);
-  EXPECT_LE(chain_failures("quadruped3d.toml", {"trot", "pace", "bound", "trot"}, true), 0);
-  EXPECT_LE(chain_failures("quadruped2d.toml", {"trot", "bound", "trot", "bound"}, false), 1);
-  EXPECT_LE(chain_failures("quadruped2d.toml", {"trot", "bound", "trot", "bound"}, true), 1);
+  EXPECT_LE(chain_failures("quadruped3d.toml", {"trot", "pace", "bound", "trot"}, true), 1);
+  EXPECT_LE(chain_failures("quadruped2d.toml", {"trot", "bound", "trot", "bound"}, false), 0);
+  EXPECT_LE(chain_failures("quadruped2d.toml", {"trot", "bound", "trot", "bound"}, true), 0);
 }
 
 // Chains through the pronk, switches 15 s apart. Measured falls + stalls:

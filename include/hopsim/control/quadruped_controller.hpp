@@ -117,12 +117,17 @@ class QuadrupedController final : public Controller {
   // The rocking the gait in force carries over: the pace's (Roll) or the
   // bound's (Pitch) in the trot a switch out of it started; else None.
   Gait::RockingAxis carried_rocking_ = Gait::RockingAxis::None;
+  // A switch has happened: from then on a weak hop lands shorter
+  // (controller.landing_clearance); a run of one gait is the thesis's.
+  bool switched_gait_ = false;
+  // m: a leg landing short keeps at least this above a standing leg's lower stop.
+  static constexpr double kLandingStroke = 0.005;
   // A gait of one group: standing last step, its stances, and its legs'
   // world angle at this stance's touchdown (the tilt servo's swing is from it).
   bool standing_together_ = false;
   long stances_together_ = 0;
   AxisPair touchdown_legs_angle_{};
-  std::optional<double> touchdown_height_;  // m, the body's at the last touchdown
+  std::optional<double> touchdown_height_;  // m, the body's at the last touchdown of any group
   // The state machine's legs 0 and 1: the gait's groups in stance order
   // (after a switch: the group landing first, then the other); a gait of
   // one group uses leg 0 alone.

@@ -44,6 +44,20 @@ double monopod_thrust(Phase phase, double slider_position, double slider_velocit
 double active_flight_slider_force(double body_vertical_velocity, double slider_position, double ks,
                                   double max_position, double retraction_force);
 
+// HopSim's, for the hops a gait switch disturbs (README, Gait transitions):
+// a group that lands from a weak hop, the body's apex less than clearance
+// above its height at the last touchdown, lands with its sliders at their
+// stops and barely falling, and its stance has no stroke to push through.
+// The flight slider length (m) that lands it shorter by the shortfall, so
+// that the body falls further and the stance extends the legs again:
+// max_position when the fall is deep enough, never below min_position.
+double landing_slider_length(double apex_above_touchdown, double clearance, double max_position,
+                             double min_position);
+
+// The height (m) a body at z (m) moving up at vz (m/s) reaches under
+// gravity g (m/s^2, positive), or reached when it falls.
+double ballistic_apex(double z, double vz, double g);
+
 // In stance: ks*(l_s + max), plus the extension force while the slider
 // extends (filtered velocity >= 0, as the monopod's thrust).
 double active_stance_slider_force(double slider_position, double slider_velocity, double ks,

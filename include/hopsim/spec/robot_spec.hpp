@@ -56,6 +56,7 @@ struct ControllerSpec {
   double roll_stiffness_scale = 1;  // quadruped 3D: stance roll stiffness (k3 about x) as a multiple of k3
   double k3_roll_after_pace = 0;  // N m/rad, quadruped 3D: stance roll stiffness of the trot a switch out of the pace starts
   double k3_pitch_after_bound = 0;  // N m/rad, quadruped: stance pitch stiffness of the trot a switch out of the bound starts
+  double landing_clearance = 0;  // m, quadruped: after a gait switch a weak hop's pair lands shorter; 0: off
   double yaw_kp = 0;         // N m/rad, quadruped: stance yaw servo stiffness
   double yaw_kd = 0;         // N m s/rad, quadruped: stance yaw servo damping
   double steer_yaw_kp = 0;   // N m/rad, quadruped: the same while the command steers (heading, turn rate, path)

@@ -453,6 +453,67 @@ TEST(GaitSwitch, TheTrotAfterABoundHoldsThePitchStiffer) {
         << "leg " << leg;
 }
 
+TEST(GaitSwitch, AWeakHopLandsShorterOnceTheRunHasSwitched) {
+  // controller.landing_clearance: after a switch a pair whose body barely
+  // rose above its height at the last touchdown lands shorter by the
+  // shortfall, so that its stance has a stroke to push through.
+  const RobotSpec spec = test::shipped_robot("quadruped3d.toml", {}, "bound");
+  const ControllerSpec& gains = spec.controller;
+  ASSERT_GT(gains.landing_clearance, 0.005);
+  const Gait &bound = gait_named("bound"), &trot = gait_named("trot");
+  QuadrupedController after(spec, MotionCommand{}, bound), trotting(spec, MotionCommand{}, trot);
+  after.request_gait("trot");
+  Estimate standing = airborne(spec, bound);
+  land(standing, bound, 0);
+  step(after, standing);
+  ASSERT_EQ(step(after, airborne(spec, bound)), trot.groups);
+  // Both trots: a pair lands with the body at 0.50 m and lifts off.
+  Estimate touchdown = airborne(spec, trot);
+  land(touchdown, trot, 0);
+  touchdown.virtual_legs[0].edge.touchdown = true;
+  touchdown.position.z() = 0.50;
+  Estimate liftoff = airborne(spec, trot);
+  liftoff.virtual_legs[0].edge.liftoff = true;
+  liftoff.position.z() = 0.51;
+  liftoff.velocity.z() = 0.3;
+  for (Controller* c : {static_cast<Controller*>(&after), static_cast<Controller*>(&trotting)}) {
+    step(*c, touchdown);
+    step(*c, liftoff);
+  }
+  // Falling from an apex 1 cm above that (vz = -0.1 m/s at 0.510 m: apex 0.51051).
+  Estimate falling = airborne(spec, trot);
+  falling.position.z() = 0.51;
+  falling.velocity.z() = -0.1;
+  const double above = ballistic_apex(0.51, -0.1, -spec.world.gravity) - 0.50;
+  ASSERT_NEAR(above, 0.01051, 1e-5);
+  ASSERT_LT(above, gains.landing_clearance);
+  const double length = spec.slider.upper_stop - (gains.landing_clearance - above);
+  ASSERT_GT(length, spec.slider.middle_stop + 0.005) << "above the floor: the shortfall itself";
+  const ControllerOutput weak = after.update(falling), thesis = trotting.update(falling);
+  const double reaching = std::min(active_flight_slider_force(-0.1, spec.slider.upper_stop, gains.ks,
+                                                              spec.slider.upper_stop, gains.retraction_force),
+                                   gains.flight_force_limit);
+  int landing_legs = 0;
+  for (int leg = 0; leg < 4; ++leg) {
+    if (thesis.command.legs[leg].slider_force != reaching) {
+      EXPECT_EQ(weak.command.legs[leg].slider_force, thesis.command.legs[leg].slider_force) << "resting leg " << leg;
+      continue;
+    }
+    ++landing_legs;
+    EXPECT_NEAR(weak.command.legs[leg].slider_force,
+                leg_servo_torque(spec.slider.upper_stop, length, 0, gains.pronk_landing_kp, gains.pronk_landing_kd),
+                1e-9)
+        << "leg " << leg;
+    EXPECT_LT(weak.command.legs[leg].slider_force, 0) << "drawn in from its stop, leg " << leg;
+  }
+  EXPECT_EQ(landing_legs, 2);
+  // A real hop (the apex 6 cm above) lands as the thesis's.
+  falling.position.z() = 0.56;
+  const ControllerOutput deep = after.update(falling), deep_thesis = trotting.update(falling);
+  for (int leg = 0; leg < 4; ++leg)
+    EXPECT_EQ(deep.command.legs[leg].slider_force, deep_thesis.command.legs[leg].slider_force) << "leg " << leg;
+}
+
 // --adapt-to-ground (control/ground_adaptation.hpp): the trot standing on
 // its first pair, on footholds of a 5 degree climb ahead.
 struct OnAClimb {

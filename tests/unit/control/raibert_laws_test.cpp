@@ -77,5 +77,23 @@ TEST(ActiveStanceSliderForce, AddsTheExtensionForceOnlyWhileExtending) {
   EXPECT_DOUBLE_EQ(active_stance_slider_force(0.06, 0.0, ks, max_position, extension), 454.0);
 }
 
+TEST(LandingSliderLength, AWeakHopLandsShorterByItsShortfall) {
+  // A fall deep enough: the leg out to its stop, as the thesis's flight law.
+  EXPECT_DOUBLE_EQ(landing_slider_length(0.05, 0.015, 0.175, 0.155), 0.175);
+  EXPECT_DOUBLE_EQ(landing_slider_length(0.015, 0.015, 0.175, 0.155), 0.175);
+  // 5 mm of fall where 15 are asked for: 10 mm shorter.
+  EXPECT_NEAR(landing_slider_length(0.005, 0.015, 0.175, 0.155), 0.165, 1e-12);
+  // No shorter than the floor, however weak (an apex below the last touchdown too).
+  EXPECT_DOUBLE_EQ(landing_slider_length(-0.05, 0.015, 0.175, 0.155), 0.155);
+  // Clearance 0: off.
+  EXPECT_DOUBLE_EQ(landing_slider_length(0.0, 0.0, 0.175, 0.155), 0.175);
+}
+
+TEST(BallisticApex, IsWhereTheVerticalSpeedRunsOut) {
+  EXPECT_NEAR(ballistic_apex(0.5, 1.4, 9.8), 0.6, 1e-12);  // 1.4^2 / 19.6 = 0.1
+  EXPECT_NEAR(ballistic_apex(0.6, -1.4, 9.8), 0.7, 1e-12);  // falling: the apex it came from
+  EXPECT_DOUBLE_EQ(ballistic_apex(0.5, 0, 9.8), 0.5);
+}
+
 }  // namespace
 }  // namespace hopsim
