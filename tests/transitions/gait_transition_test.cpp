@@ -6,7 +6,8 @@
 // Measured with these runs (README, Gait transitions): see each test.
 // After a switch a weak hop lands shorter (controller.landing_clearance,
 // 0.025 m): over these rows with 80 seeds each (3680 runs) 1 run fell or
-// stalled, against 43 without it.
+// stalled, against 43 without it, and none with the 3D trot after a bound
+// holding its pitch at twice k3 (controller.k3_pitch_after_bound).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -152,14 +153,14 @@ TEST(GaitTransition, PaceToBound) {
   expect_transitions("quadruped3d.toml", "pace", "bound", false, 0, 0, 0);
   expect_transitions("quadruped3d.toml", "pace", "bound", true, 0, 0, 0);
 }
-// Out of the bound: its pitching swing dies within 2.6 s for the trot in
-// thesis mode and 2.5 s in tracking mode, over the three strides (without
-// the landing clearance 1.4 and 3.4 s: the slowest runs differ), and within
-// 1.4 and 2.0 s for the pace, where no run falls (without it 1 of 20
-// tracking, seed 12).
+// Out of the bound: its pitching swing dies within 1.6 s for the trot in
+// thesis mode and 1.8 s in tracking mode, the trot holding the pitch with
+// twice k3 (with k3: 2.6 and 2.5 s; without the landing clearance either,
+// 1.4 and 3.4 s), and within 1.4 and 2.0 s for the pace, where no run
+// falls (without the landing clearance 1 of 20 tracking, seed 12).
 TEST(GaitTransition, BoundToTrot) {
-  expect_transitions("quadruped3d.toml", "bound", "trot", false, 0, 0, 2.6);
-  expect_transitions("quadruped3d.toml", "bound", "trot", true, 0, 0, 2.5);
+  expect_transitions("quadruped3d.toml", "bound", "trot", false, 0, 0, 1.6);
+  expect_transitions("quadruped3d.toml", "bound", "trot", true, 0, 0, 1.8);
 }
 TEST(GaitTransition, BoundToPace) {
   expect_transitions("quadruped3d.toml", "bound", "pace", false, 0, 0, 1.4);
@@ -187,7 +188,7 @@ TEST(GaitTransition, PlanarBoundToTrot) {
 // holds within 0.36 s and no run falls. Into it from the trot the pronk
 // holds from its first stance (0.28 s); from the pace and the bound it is
 // reached through a trot (Gait::enter_through and the pace's
-// leave_through) and holds within 0.31 s of that. No run falls or stalls
+// leave_through) and holds within 0.32 s of that. No run falls or stalls
 // (without the landing clearance, 1 stall in the trot in 2D tracking mode,
 // seed 15, as in PlanarBoundToTrot above).
 TEST(GaitTransition, IntoThePronk) {
@@ -197,7 +198,7 @@ TEST(GaitTransition, IntoThePronk) {
     expect_transitions("quadruped2d.toml", "trot", "pronk", tracking, 0, 0, 0);
   }
   expect_transitions("quadruped3d.toml", "bound", "pronk", false, 0, 0, 0.4);
-  expect_transitions("quadruped3d.toml", "bound", "pronk", true, 0, 0, 0.3);
+  expect_transitions("quadruped3d.toml", "bound", "pronk", true, 0, 0, 0.4);
   expect_transitions("quadruped2d.toml", "bound", "pronk", false, 0, 0, 0);
   expect_transitions("quadruped2d.toml", "bound", "pronk", true, 0, 0, 0.3);
 }
@@ -239,16 +240,16 @@ int chain_failures(const std::string& file, const std::vector<std::string>& chai
   return falls + stalls;
 }
 
-// Measured falls + stalls: 3D 0 in thesis mode and 1 fall tracking (seed 8:
-// the trot after the bound lands its pairs a foot at a time, pitched 10
-// degrees, and spins about yaw); 2D 0 and 0. Without the landing clearance
+// Measured falls + stalls: none (with k3 in the 3D trot after the bound,
+// 1 fall tracking, seed 8: that trot lands its pairs a foot at a time,
+// pitched 10 degrees, and spins about yaw). Without the landing clearance
 // 3D 0 and 0, 2D 1 fall (thesis, seed 10) and 1 stall (tracking); earlier,
 // with 12 stances of trot after the pace and k3 in it, 3D 0 and 2; with k3
 // in the 2D trot after the bound, 1 and 2 stalls; 6 falls and 1 stall when
 // the speed loop's integral carried over a switch. The target is 0.
 TEST(GaitTransition, ChainsOfThreeSwitches) {
   EXPECT_LE(chain_failures("quadruped3d.toml", {"trot", "pace", "bound", "trot"}, false), 0);
-  EXPECT_LE(chain_failures("quadruped3d.toml", {"trot", "pace", "bound", "trot"}, true), 1);
+  EXPECT_LE(chain_failures("quadruped3d.toml", {"trot", "pace", "bound", "trot"}, true), 0);
   EXPECT_LE(chain_failures("quadruped2d.toml", {"trot", "bound", "trot", "bound"}, false), 0);
   EXPECT_LE(chain_failures("quadruped2d.toml", {"trot", "bound", "trot", "bound"}, true), 0);
 }
