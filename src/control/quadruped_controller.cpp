@@ -186,8 +186,8 @@ QuadrupedController::Frame QuadrupedController::frame(const Estimate& e, Control
   f.roll_k3 = carried_rocking_ == Gait::RockingAxis::Roll
                   ? gains_.k3_roll_after_pace
                   : gains_.k3 * (steers ? gains_.steer_roll_stiffness_scale : gains_.roll_stiffness_scale);
-  // Stiffer about y in the trot after a 2D bound: its pitching dies within 3
-  // strides and fewer trots stall (in 3D it is no help: k3 there).
+  // Stiffer about y in the trot after a bound: its pitching dies within 3
+  // strides and fewer trots stall (in 3D with the landing clearance's help).
   f.pitch_k3 = carried_rocking_ == Gait::RockingAxis::Pitch ? gains_.k3_pitch_after_bound : gains_.k3;
   f.pitch_torque_limit = targets.tracking ? std::min(gains_.pitch_torque_limit, gains_.track_pitch_torque_limit)
                                           : gains_.pitch_torque_limit;
@@ -239,10 +239,14 @@ void QuadrupedController::fly(const Estimate& e, const Frame& f, const VirtualLe
                                                          spec_.slider.upper_stop, gains.retraction_force),
                               gains.flight_force_limit);
     if (landing_length && *landing_length < spec_.slider.upper_stop)
-      c.slider_force = std::clamp(leg_servo_torque(in.slider_position, *landing_length, in.slider_velocity,
-                                                   gains.pronk_landing_kp, gains.pronk_landing_kd),
-                                  -gains.flight_force_limit, gains.flight_force_limit);
+      c.slider_force = slider_landing_force(in, *landing_length);
   }
+}
+
+double QuadrupedController::slider_landing_force(const LegEstimate& in, double length) const {
+  return std::clamp(leg_servo_torque(in.slider_position, length, in.slider_velocity, gains_.pronk_landing_kp,
+                                     gains_.pronk_landing_kd),
+                    -gains_.flight_force_limit, gains_.flight_force_limit);
 }
 
 void QuadrupedController::stand(const Estimate& e, const Frame& f, const VirtualLeg& group,
@@ -378,11 +382,7 @@ void QuadrupedController::fly_together(const Estimate& e, const Frame& f, const 
     c.slider_lower_stop = spec_.slider.lower_stop;
     // Rising: retracted, the feet clear of the ground. Falling: each slider
     // servoed (eq. 2.3's law, on the slider) to the length that lands every foot at once.
-    c.slider_force = e.velocity.z() >= 0
-                         ? gains.retraction_force
-                         : std::clamp(leg_servo_torque(in.slider_position, landing[i], in.slider_velocity,
-                                                       gains.pronk_landing_kp, gains.pronk_landing_kd),
-                                      -gains.flight_force_limit, gains.flight_force_limit);
+    c.slider_force = e.velocity.z() >= 0 ? gains.retraction_force : slider_landing_force(in, landing[i]);
   }
 }
 

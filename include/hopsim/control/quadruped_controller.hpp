@@ -97,6 +97,9 @@ class QuadrupedController final : public Controller {
   AxisPair legs_world_angle(const Estimate& e, const VirtualLeg& group) const;
   // The flight servo (eq. 2.3) of one leg to hip angles, on each hip axis; the targets go to the trace.
   void servo_leg(const LegEstimate& in, const AxisPair& target, LegCommand& out, LegTrace& trace) const;
+  // A flying slider servoed (eq. 2.3's law, pronk_landing_kp/kd) to the
+  // length it lands at, within the flight force limit (N).
+  double slider_landing_force(const LegEstimate& in, double length) const;
   // The attitude the stance servo holds: level (the thesis), or with
   // --adapt-to-ground and the gait's level_to_footholds parallel to the footholds' plane.
   BodyTilt stance_tilt(const Estimate& e) const;
