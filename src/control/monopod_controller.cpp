@@ -28,16 +28,22 @@ ControllerOutput MonopodController::update(const Estimate& e) {
   const double yaw = spec_.dim == 3 ? e.angles.yaw : 0.0;
   const Vec2 v = rotate_about_z(e.velocity.head<2>(), -yaw);
   const Vec2 v_des = rotate_about_z(targets.placement, -yaw);
+  const Vec2 v_command = rotate_about_z(targets.desired, -yaw);
+  // Tracking mode's own gains (README, Driving): in stance the body leans
+  // back for the speed short of a share of the command, not for all of it,
+  // and in flight a stiffer servo lands the leg where placement aims it.
+  const double stance_speed_share = targets.tracking ? gains.track_stance_speed_share : 0.0;
+  const double k1 = targets.tracking ? gains.track_k1 : gains.k1;
 
   // Per hip axis: the body angle it balances, and the velocity it controls.
   // About x the reference's convention uses roll and -v_y, and so -v_y_des
   // (it forgot that negation, and went -y when told +y).
   struct Axis {
-    double body_angle, body_rate, velocity, velocity_desired;
+    double body_angle, body_rate, velocity, velocity_desired, velocity_command;
   };
   const std::array<Axis, 2> axes = {{
-      {e.angles.pitch, e.angle_rates[1], v[0], v_des[0]},
-      {e.angles.roll, e.angle_rates[0], -v[1], -v_des[1]},
+      {e.angles.pitch, e.angle_rates[1], v[0], v_des[0], v_command[0]},
+      {e.angles.roll, e.angle_rates[0], -v[1], -v_des[1], -v_command[1]},
   }};
   const double max_angle = spec_.leg.angle_limit_deg * std::numbers::pi / 180;
   LegCommand& out = output.command.legs[0];
@@ -53,12 +59,13 @@ ControllerOutput MonopodController::update(const Estimate& e) {
       double p = foot_placement(leg.ground_time, a.velocity, velocity_desired, gains.k6);
       double target = touchdown_leg_angle(p, spec_.placement_radius(), a.body_angle, max_angle);
       out_trace.hip_angle_desired[i] = target;
-      out.hip_torque[i] = leg_servo_torque(leg.hip_angle[i], target, leg.hip_rate[i], gains.k1, gains.k2);
+      out.hip_torque[i] = leg_servo_torque(leg.hip_angle[i], target, leg.hip_rate[i], k1, gains.k2);
       trace.foot_placement[i] = i == kAxisY ? p : -p;
     } else {
       out_trace.hip_angle_desired[i] = leg.hip_angle[i];
+      const double stance_speed = stance_speed_reference(a.velocity, a.velocity_command, stance_speed_share);
       out.hip_torque[i] =
-          stance_attitude_torque(a.body_angle, a.body_rate, a.velocity, gains.k3, gains.k4, gains.k5);
+          stance_attitude_torque(a.body_angle, a.body_rate, stance_speed, gains.k3, gains.k4, gains.k5);
     }
   }
   if (footholds_ && leg.phase != Phase::Sky) footholds_->stance(e, leg);

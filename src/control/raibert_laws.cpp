@@ -34,6 +34,10 @@ double stance_attitude_torque(double body_angle, double body_rate, double veloci
   return k3 * body_angle + k4 * body_rate + k5 * velocity;
 }
 
+double stance_speed_reference(double velocity, double velocity_command, double share) {
+  return velocity - share * velocity_command;
+}
+
 double monopod_thrust(Phase phase, double slider_position, double slider_velocity, double ks,
                       double offset) {
   bool extending = phase == Phase::Ground && slider_velocity >= 0;

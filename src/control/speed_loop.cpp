@@ -16,10 +16,17 @@ Vec2 ramp_toward(const Vec2& from, const Vec2& to, double max_change) {
   return length <= max_change ? to : Vec2(from + change * (max_change / length));
 }
 
-Vec2 ramp_command(const Vec2& from, const Vec2& to, double acceleration, double deceleration, double step) {
-  const Vec2 slowing = ramp_toward(from, to, deceleration * step);
+double approach_rate(double rate, double gap, double approach_time) {
+  if (approach_time <= 0) return rate;
+  return std::clamp(gap / approach_time, rate / 10, rate);
+}
+
+Vec2 ramp_command(const Vec2& from, const Vec2& to, double acceleration, double deceleration, double approach_time,
+                  double step) {
+  const double gap = (to - from).norm();
+  const Vec2 slowing = ramp_toward(from, to, approach_rate(deceleration, gap, approach_time) * step);
   if (slowing.norm() < from.norm()) return slowing;
-  return ramp_toward(from, to, acceleration * step);
+  return ramp_toward(from, to, approach_rate(acceleration, gap, approach_time) * step);
 }
 
 VelocityTargets SpeedLoop::update(const MotionCommand& command, const Estimate& estimate) {
@@ -41,7 +48,8 @@ VelocityTargets SpeedLoop::update(const MotionCommand& command, const Estimate& 
   }
   was_tracking_ = tracking;
   if (!tracking) return targets;
-  ramped_ = ramp_command(ramped_, commanded, gains_.track_acceleration, gains_.track_deceleration, step_);
+  ramped_ = ramp_command(ramped_, commanded, gains_.track_acceleration, gains_.track_deceleration,
+                         gains_.track_approach_time, step_);
   // Along the heading the integral carries only the gait's shortfall; a push
   // that slows the body winds it up, and unbounded it then overdrives the
   // bound (README, Pushes).

@@ -29,7 +29,7 @@ std::string quadruped_gait_note() {
          ". In 2D every hip lies on one line, so pace would be a trot: --dim 2 refuses it";
 }
 
-constexpr KeyGroups kMonopodKeys = KeyGroup::Common | KeyGroup::MonopodThrust;
+constexpr KeyGroups kMonopodKeys = KeyGroup::Common | KeyGroup::Monopod;
 constexpr KeyGroups kBipedKeys = KeyGroup::Common | KeyGroup::AlternatingLegs;
 constexpr KeyGroups kQuadrupedKeys = KeyGroup::Common | KeyGroup::AlternatingLegs | KeyGroup::VirtualLegs;
 

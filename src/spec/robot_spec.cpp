@@ -22,7 +22,7 @@ namespace {
 
 // The rows' key groups (robot_kind.hpp): a kind's files hold the keys of its groups.
 constexpr KeyGroups kAll = static_cast<KeyGroups>(KeyGroup::Common);
-constexpr KeyGroups kMonopodThrust = static_cast<KeyGroups>(KeyGroup::MonopodThrust);
+constexpr KeyGroups kMonopod = static_cast<KeyGroups>(KeyGroup::Monopod);
 constexpr KeyGroups kAlternatingLegs = static_cast<KeyGroups>(KeyGroup::AlternatingLegs);
 constexpr KeyGroups kVirtualLegs = static_cast<KeyGroups>(KeyGroup::VirtualLegs);
 constexpr KeyGroups kAnyGroup = ~0u;
@@ -116,7 +116,7 @@ const std::vector<RobotKey>& robot_schema() {
       {{"controller.ground_time", Number, "s", "stance time assumed before the first stance is measured",
         positive(), closed(1e-3, 10)}, kAll, HOPSIM_FIELD(double, controller.ground_time)},
       {{"controller.thrust_offset", Number, "m", "added to the slider position in the extension thrust",
-        non_negative(), closed(0, 1)}, kMonopodThrust, HOPSIM_FIELD(double, controller.thrust_offset)},
+        non_negative(), closed(0, 1)}, kMonopod, HOPSIM_FIELD(double, controller.thrust_offset)},
       {{"controller.extension_force", Number, "N", "extra slider push while a stance leg extends", non_negative(), kForce},
        kAlternatingLegs, HOPSIM_FIELD(double, controller.extension_force)},
       {{"controller.retraction_force", Number, "N", "slider force that lifts a leg (negative)", non_positive(), closed(-1e5, 0)},
@@ -195,6 +195,15 @@ const std::vector<RobotKey>& robot_schema() {
       {{"controller.track_deceleration", Number, "m/s^2",
         "tracking mode: the same rate while the followed command slows down", positive(), closed(1e-3, 100)}, kAll,
        HOPSIM_FIELD(double, controller.track_deceleration)},
+      {{"controller.track_approach_time", Number, "s",
+        "tracking mode: near the new command the ramp slows to the gap over this time, no slower than a tenth of "
+        "its rate (0: a straight ramp)", non_negative(), closed(0, 100)}, kAll,
+       HOPSIM_FIELD(double, controller.track_approach_time)},
+      {{"controller.track_stance_speed_share", Number, "",
+        "monopod, tracking mode: the stance speed term is k5 (v - share v_des) instead of k5 v", closed(0, 1)},
+       kMonopod, HOPSIM_FIELD(double, controller.track_stance_speed_share)},
+      {{"controller.track_k1", Number, "N m/rad", "monopod, tracking mode: the flight leg servo's stiffness in place of k1",
+        non_negative(), kStiffness}, kMonopod, HOPSIM_FIELD(double, controller.track_k1)},
       {{"controller.turn_rate_limit_deg_s", Number, "deg/s",
         "3D: the command's heading turns at most this fast (and no turn rate asked may exceed it)", positive(),
         closed(1e-3, 360)}, kAll, HOPSIM_FIELD(double, controller.turn_rate_limit_deg_s)},

@@ -42,7 +42,7 @@ TEST_F(MonopodCli, RejectsBadOptionsBeforeWritingAnything) {
   expect_rejected("--set estimator.contact_cutoff_hz=100", "Nyquist");
   expect_rejected("--robot missing.toml", "missing.toml: cannot open robot file");
   expect_rejected("--perturb-amplitude -1", "--perturb-amplitude");
-  expect_rejected("--track --speed 1.5", "--speed 1.5: must be within [-1, 1] m/s (controller.track_max_speed of");
+  expect_rejected("--track --speed 1.5", "--speed 1.5: must be within [-1.1, 1.1] m/s (controller.track_max_speed of");
   expect_rejected("--heading 90", "--heading: only for 3D robots");
   expect_rejected("--dim 3 --heading 400", "--heading 400: must be within [-360, 360] deg");
   expect_rejected("--dim 3 --turn-rate -31",

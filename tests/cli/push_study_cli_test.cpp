@@ -15,12 +15,13 @@ namespace {
 class PushStudyCli : public ProgramCli {};
 
 TEST_F(PushStudyCli, TheLargestImpulseSurvivedPerDirection) {
-  // The 2D monopod tracking 0.5 m/s survives 5 N s forward and 4 back in 20
-  // runs (README, Pushes); 30 N s, 2.2 m/s on its 13.7 kg, throws it over.
+  // The 2D monopod tracking 0.5 m/s survives 4 N s forward and 3 back in 20
+  // runs (README, Pushes); 40 N s, 2.9 m/s on its 13.7 kg, throws it over
+  // (at 30 N s one run of these four rides it out).
   std::ofstream(dir_ / "pushes.toml") << "[study]\nprogram = \"monopod\"\ndim = 2\nduration_s = 20.0\nperturb = 4\n"
                                          "[base]\ncontroller.track = true\ncommand.speed = 0.5\n"
                                          "[grid]\ncommand.push_direction_deg = [0, 180]\n"
-                                         "command.push_impulse_ns = [0, 3, 30]\n";
+                                         "command.push_impulse_ns = [0, 3, 40]\n";
   const Result result = run("pushes.toml --out pushes.csv --jobs 2 --quiet", "hopsweep");
   ASSERT_EQ(result.exit_code, 0) << result.err;
   const CsvTable csv = read_csv((dir_ / "pushes.csv").string());
@@ -33,15 +34,15 @@ TEST_F(PushStudyCli, TheLargestImpulseSurvivedPerDirection) {
   ASSERT_EQ(csv.rows.size(), 6u);
   for (const CsvRow& row : csv.rows) {
     SCOPED_TRACE(row[0]);
-    if (row[impulse] == "30")
+    if (row[impulse] == "40")
       EXPECT_EQ(row[falls], "4");
     else
       EXPECT_EQ(row[falls], "0");
   }
   const std::string md = slurp(dir_ / "pushes.md");
   EXPECT_NE(md.find("## Push recovery"), std::string::npos) << md;
-  EXPECT_NE(md.find("| 0 | 3 | 30 (4/4) |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| 180 | 3 | 30 (4/4) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 0 | 3 | 40 (4/4) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 180 | 3 | 40 (4/4) |"), std::string::npos) << md;
   EXPECT_NE(md.find("A quarter of the robot's momentum at its unpushed speed: 1.7"), std::string::npos) << md;
   if (std::system("command -v gnuplot > /dev/null 2>&1") == 0) {
     EXPECT_TRUE(fs::exists(dir_ / "pushes.push.png"));

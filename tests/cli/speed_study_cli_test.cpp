@@ -35,9 +35,10 @@ TEST_F(SpeedStudyCli, TrackingModeRunsTheCommandedSpeedsAndTheThesisLawsFallShor
     SCOPED_TRACE(row[0]);
     EXPECT_EQ(row[falls], "0");
     if (row[track] == "true") {
-      // Measured, 20 s runs, seeds 1-3: 0.2997 at 0.3 and 0.5996 at 0.6 (20 seeds: 0.2998 and 0.5995,
-      // a run's std at most 0.0015); 10 s runs still settle (0.592 at 0.6), so 20 s. 0.01 m/s is three
-      // times the worst seen: room for another compiler's rounding, not for a loop that stops tracking.
+      // Measured, 20 s runs, seeds 1-3: 0.3000 at 0.3 and 0.6002 at 0.6 (20 seeds: 0.3001 and 0.5999,
+      // the ensemble's std at most 0.0013); 10 s runs settled less before the monopod's tracking gains
+      // (0.592 at 0.6; now 0.599), so 20 s. 0.01 m/s is several times the worst seen: room for another
+      // compiler's rounding, not for a loop that stops tracking.
       EXPECT_NEAR(mean, command, 0.01);
     } else {
       // The thesis's laws alone run about half the command (measured 0.155 at 0.3, 0.310 at 0.6).
@@ -61,7 +62,7 @@ TEST_F(SpeedStudyCli, ListCasesNamesTheCasesLeftOut) {
   EXPECT_NE(result.out.find("2 controller.track=true;command.speed=0.6 controller.track=true command.speed=0.6\n"),
             std::string::npos)
       << result.out;
-  EXPECT_NE(result.out.find("left out controller.track=true;command.speed=1.2: command.speed must be within [-1, 1]"),
+  EXPECT_NE(result.out.find("left out controller.track=true;command.speed=1.2: command.speed must be within [-1.1, 1.1]"),
             std::string::npos)
       << result.out;
 }

@@ -110,8 +110,8 @@ TEST(ShippedStudies, SpeedStudiesRunBothModesUpToEachModesTopSpeed) {
     const char* gait;
     size_t thesis_speeds, tracking_speeds;
   };
-  for (const Expected& e : {Expected{"speed_monopod2d.toml", "monopod", 2, "", 5, 4},
-                            Expected{"speed_monopod3d.toml", "monopod", 3, "", 6, 4},
+  for (const Expected& e : {Expected{"speed_monopod2d.toml", "monopod", 2, "", 6, 5},
+                            Expected{"speed_monopod3d.toml", "monopod", 3, "", 6, 6},
                             Expected{"speed_biped.toml", "biped", 2, "", 5, 6},
                             Expected{"speed_quadruped3d_trot.toml", "quadruped", 3, "trot", 5, 6},
                             Expected{"speed_quadruped3d_pace.toml", "quadruped", 3, "pace", 5, 6},

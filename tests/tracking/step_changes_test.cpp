@@ -1,13 +1,15 @@
 // Step changes of the command (issue 12 item 2): 0, 1.0, 0.3, 1.5 and 0 m/s,
 // 8 s each, tracking mode, 20 perturbed runs. The speed has settled when its
 // mean over the last stride (a stance of each leg, about 0.69 s for the
-// biped: the swing of the speed within a stride averages out) stays within
-// max(10 %, 0.1 m/s) of the command until the next change. The biped meets
-// the issue's 3 s in every run (README, Driving: at worst 2.65, 1.57, 2.95
-// and 2.38 s after the four changes); the band is the target itself.
+// biped, one hop of 0.47 s for the monopods: the swing of the speed within a
+// stride averages out) stays within max(10 %, 0.1 m/s) of the command until
+// the next change. The biped meets the issue's 3 s in every run (README,
+// Driving: at worst 2.65, 1.57, 2.95 and 2.38 s after the four changes); the
+// band is the target itself.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -81,7 +83,8 @@ Settling settle(const std::string& file, const std::string& gait, const std::vec
   result.falls = e.falls;
   for (size_t i = 0; i < recorders.size(); ++i) {
     if (e.summaries[i].number("fell") > 0) continue;
-    const double stride = 2 * e.summaries[i].number("hop_period_median_s");  // a hop of each leg
+    const double legs_in_turn = spec.leg_count() == 1 ? 1 : 2;  // a hop of each leg (or pair)
+    const double stride = legs_in_turn * e.summaries[i].number("hop_period_median_s");
     result.times.push_back(settling_times(recorders[i], stride, result.commands));
   }
   return result;
@@ -115,6 +118,40 @@ TEST(StepChanges, TheBipedSettlesWithinThreeSecondsOfEachChange) {
     for (size_t change = 0; change < s.times[run].size(); ++change)
       EXPECT_LE(s.times[run][change], 3.0) << "seed " << run + 1 << ", the change to " << s.commands[change] << " m/s";
 }
+
+// The monopods with their tracking gains (README, Driving: the stance speed
+// share 0.2, the flight leg servo 300 N m/rad, the ramp's 0.5 s approach)
+// settle every step down within 3 s and many steps up to their top speed
+// (1.1 m/s in 2D, 1.2 in 3D), where their stride speeds wander by up to 0.1
+// m/s, the whole band. Measured: 2D 14, 20, 8, 20 of 20; 3D 13, 20, 10, 20.
+// Without the three (the speed loop's integral alone) one run of 20 falls
+// in each at these top speeds (so the limits were 1.0 and 0.9 m/s), and 0
+// and 1 of the other runs' 76 changes settle. Bands: every step down, as the target; the
+// steps up the measured counts less a few runs; the second guards that the
+// test still compares the two.
+void expect_monopod_settles(const std::string& file, int first_up_at_least, int second_up_at_least) {
+  const Settling s = settle(file, "", {});
+  const Settling without = settle(file, "",
+                                  {{"controller.track_stance_speed_share", "0"},
+                                   {"controller.track_k1", "100"},
+                                   {"controller.track_approach_time", "0"}});
+  std::array<int, 4> settled{};
+  for (const auto& run : s.times)
+    for (size_t change = 0; change < run.size(); ++change) settled[change] += run[change] <= 3.0 ? 1 : 0;
+  std::printf("%s, runs settled within 3 s of each change: %d %d %d %d of %zu (%d falls); without its tracking "
+              "gains %d of %zu changes (%d falls)\n",
+              file.c_str(), settled[0], settled[1], settled[2], settled[3], s.times.size(), s.falls,
+              settled_within_three_seconds(without), 4 * without.times.size(), without.falls);
+  EXPECT_EQ(s.falls, 0);
+  EXPECT_GE(settled[0], first_up_at_least);
+  EXPECT_EQ(settled[1], 20) << "the step down to 0.3 m/s";
+  EXPECT_GE(settled[2], second_up_at_least);
+  EXPECT_EQ(settled[3], 20) << "the step down to rest";
+  EXPECT_LE(settled_within_three_seconds(without), 10);
+}
+
+TEST(StepChanges, ThePlanarMonopodSettlesEveryStepDownAndManyUp) { expect_monopod_settles("monopod2d.toml", 10, 5); }
+TEST(StepChanges, The3DMonopodSettlesEveryStepDownAndManyUp) { expect_monopod_settles("monopod3d.toml", 9, 6); }
 
 // The 3D bound asked to hold its integral while the command ramps and to
 // slow down at 1.0 m/s^2 (README, Driving): 62 of the 80 changes settle

@@ -61,8 +61,8 @@ TEST_P(Tracking, EveryRunHoldsTheCommandedSpeed) {
 
 INSTANTIATE_TEST_SUITE_P(
     Robots, Tracking,
-    testing::Values(Robot{"monopod2d", "monopod2d.toml", "", {0, 0.3, 0.6, -0.6, 1.0}},
-                    Robot{"monopod3d", "monopod3d.toml", "", {0, 0.3, 0.6, -0.6, 0.9}},
+    testing::Values(Robot{"monopod2d", "monopod2d.toml", "", {0, 0.3, 0.6, -0.6, 1.0, 1.1}},
+                    Robot{"monopod3d", "monopod3d.toml", "", {0, 0.3, 0.6, -0.6, 1.0, 1.2}},
                     Robot{"biped", "biped.toml", "", {0, 0.3, 0.6, -0.6, 1.0, 1.5, 2.0}},
                     Robot{"trot3d", "quadruped3d.toml", "trot", {0, 0.3, 0.6, -0.6, 1.0, 1.5}},
                     Robot{"pace3d", "quadruped3d.toml", "pace", {0, 0.3, 0.6, -0.6, 1.0, 1.4}},

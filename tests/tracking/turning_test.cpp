@@ -1,5 +1,5 @@
 // Turning (issue 12 item 3) as ensembles of 10 perturbed runs of 30 s at
-// 1.0 m/s (the 3D monopod at its top speed, 0.9), tracking mode. Measured
+// 1.0 m/s (the 3D monopod at 0.9, its top speed before its tracking gains), tracking mode. Measured
 // (README, Driving): the trot ends within 1.1 deg of a 90 deg heading and
 // turns at 29.9-30.1 deg/s told 30; the pace, steering with its stiffer yaw
 // gains, ends within 2.9 deg of the heading and 4.3 deg of the turning one

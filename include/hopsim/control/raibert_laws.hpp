@@ -33,6 +33,14 @@ double leg_servo_torque(double leg_angle, double leg_angle_desired, double leg_r
 double stance_attitude_torque(double body_angle, double body_rate, double velocity, double k3,
                               double k4, double k5);
 
+// The speed eq. 2.4's k5 term acts on: v, or in the monopod's tracking mode v
+// less a share of the commanded speed, so the stance servo leans the body
+// back less for the speed it was told to run. Without the speed loop's
+// integral the monopod then runs 0.85 of the command at share 0.2
+// instead of 0.52, and the integral has little left to learn (README,
+// Driving).
+double stance_speed_reference(double velocity, double velocity_command, double share);
+
 // Eq. 2.5 as coded (SPEC section 3): ks*l_s in flight and while compressing,
 // ks*(l_s + offset) while the slider extends in stance.
 double monopod_thrust(Phase phase, double slider_position, double slider_velocity, double ks,

@@ -26,11 +26,19 @@ Vec2 speed_error_integral(const Vec2& integral, const Vec2& velocity_desired, co
 // The velocity moved from `from` toward `to` by at most max_change (m/s).
 Vec2 ramp_toward(const Vec2& from, const Vec2& to, double max_change);
 
+// The rate (m/s^2) at which the followed command closes a gap (m/s) to the
+// requested one: `rate`, and within rate * approach_time of the end gap /
+// approach_time, but never under a tenth of `rate`, so the ramp still ends.
+// A robot lags a ramp; stopped at once, the lag overshoots (the monopods:
+// README, Driving). approach_time 0: the straight ramp.
+double approach_rate(double rate, double gap, double approach_time);
+
 // One step of the followed command toward `to`: at `deceleration` (m/s^2)
-// while that step slows it down, else at `acceleration`. A robot may stop
-// sooner than it may start: from rest to its top speed the bound fell at
-// 1 m/s^2 (README, Driving).
-Vec2 ramp_command(const Vec2& from, const Vec2& to, double acceleration, double deceleration, double step);
+// while that step slows it down, else at `acceleration`, each eased by
+// approach_rate near the end. A robot may stop sooner than it may start: from
+// rest to its top speed the bound fell at 1 m/s^2 (README, Driving).
+Vec2 ramp_command(const Vec2& from, const Vec2& to, double acceleration, double deceleration, double approach_time,
+                  double step);
 
 // The velocities one controller step aims at, and the frame they were found in.
 struct VelocityTargets {

@@ -18,7 +18,8 @@ namespace hopsim {
 // groups leaves the schema alone.
 enum class KeyGroup : unsigned {
   Common = 1u << 0,           // every robot: geometry, masses, the one-legged laws' gains, world, contact, sim, render
-  MonopodThrust = 1u << 1,    // controller.thrust_offset: the one-legged thrust law (SPEC 3)
+  Monopod = 1u << 1,          // the one-legged laws: the thrust offset (SPEC 3), tracking mode's stance
+                              // speed share and flight leg servo
   AlternatingLegs = 1u << 2,  // legs that take turns standing: slider.middle_stop, extension and retraction forces
   VirtualLegs = 1u << 3,      // the quadruped's virtual-leg laws: flight force cap, roll speed gain, yaw servo,
                               // pitch torque limit

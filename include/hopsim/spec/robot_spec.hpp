@@ -83,6 +83,11 @@ struct ControllerSpec {
   double track_max_speed = 0;      // m/s, |v_des| limit in tracking mode
   double track_acceleration = 0;   // m/s^2, how fast the followed command moves to a new one
   double track_deceleration = 0;   // m/s^2, the same while the followed command slows down
+  double track_approach_time = 0;  // s, near the new command the ramp slows to gap / this (0: a straight ramp)
+  // The monopod's own in tracking mode: its stance speed term k5 (v - share v_des), and its flight leg servo's
+  // stiffness (README, Driving: what settles it after a step of the command).
+  double track_stance_speed_share = 0;
+  double track_k1 = 0;  // N m/rad, in place of k1
   // Steering (3D; any mode): the command's frame turns at most this fast, and
   // a path of waypoints becomes a velocity along its segments.
   double turn_rate_limit_deg_s = 0;  // deg/s, also the largest turn rate a command may ask

@@ -58,5 +58,25 @@ TEST(MonopodController, InStanceTheTargetIsTheLegsOwnAngleAndThePlacementIsNotRe
   EXPECT_DOUBLE_EQ(out.command.legs[0].hip_torque[kAxisY], stance_attitude_torque(0.04, 0, 0.5, g.k3, g.k4, g.k5));
 }
 
+TEST(MonopodController, TrackingLeansForAShareOfTheCommandLessAndServoesTheLegStiffer) {
+  FlyingMonopod m;
+  m.spec.controller.track = true;
+  const ControllerSpec& g = m.spec.controller;
+  ASSERT_GT(g.track_stance_speed_share, 0);
+  ASSERT_NE(g.track_k1, g.k1);
+  MonopodController flying(m.spec, m.command);
+  const ControllerOutput flight = flying.update(m.estimate);
+  const double target = flight.trace.legs[0].hip_angle_desired[kAxisY];
+  EXPECT_DOUBLE_EQ(flight.command.legs[0].hip_torque[kAxisY], leg_servo_torque(0.1, target, -0.6, g.track_k1, g.k2));
+
+  m.estimate.legs[0].phase = Phase::Ground;
+  MonopodController standing(m.spec, m.command);
+  const ControllerOutput stance = standing.update(m.estimate);
+  const double v_command = stance.trace.velocity_desired[0];  // the ramped command
+  EXPECT_GT(v_command, 0);
+  EXPECT_DOUBLE_EQ(stance.command.legs[0].hip_torque[kAxisY],
+                   stance_attitude_torque(0.04, 0, 0.5 - g.track_stance_speed_share * v_command, g.k3, g.k4, g.k5));
+}
+
 }  // namespace
 }  // namespace hopsim

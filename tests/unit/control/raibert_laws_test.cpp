@@ -48,6 +48,12 @@ TEST(StanceAttitude, SumsAngleRateAndSpeedTerms) {
   EXPECT_NEAR(stance_attitude_torque(0.02, -0.1, 0.5, 1000, 300, 280), 130.0, 1e-12);
 }
 
+TEST(StanceSpeedReference, IsTheSpeedLessAShareOfTheCommand) {
+  EXPECT_EQ(stance_speed_reference(0.7, 1.0, 0), 0.7) << "no share: the thesis's k5 v";
+  EXPECT_NEAR(stance_speed_reference(0.7, 1.0, 0.2), 0.5, 1e-15);
+  EXPECT_NEAR(stance_speed_reference(-0.4, -0.6, 0.2), -0.28, 1e-15) << "backward alike";
+}
+
 TEST(Thrust, AddsTheOffsetOnlyWhileExtendingInStance) {
   EXPECT_NEAR(monopod_thrust(Phase::Sky, 0.17, 0.3, 2000, 0.05), 340.0, 1e-12);
   EXPECT_NEAR(monopod_thrust(Phase::Ground, 0.12, -0.4, 2000, 0.05), 240.0, 1e-12);

@@ -54,13 +54,37 @@ TEST(RampToward, MovesAlongTheStraightLineByAtMostTheChange) {
 }
 
 TEST(RampCommand, SlowsDownAtTheDecelerationAndSpeedsUpAtTheAcceleration) {
-  EXPECT_NEAR(ramp_command({1.0, 0}, {0.3, 0}, 0.5, 2.0, kStep).x(), 1.0 - 2.0 * kStep, 1e-15);
-  EXPECT_NEAR(ramp_command({0.3, 0}, {1.0, 0}, 0.5, 2.0, kStep).x(), 0.3 + 0.5 * kStep, 1e-15);
+  EXPECT_NEAR(ramp_command({1.0, 0}, {0.3, 0}, 0.5, 2.0, 0, kStep).x(), 1.0 - 2.0 * kStep, 1e-15);
+  EXPECT_NEAR(ramp_command({0.3, 0}, {1.0, 0}, 0.5, 2.0, 0, kStep).x(), 0.3 + 0.5 * kStep, 1e-15);
   // A reversal slows down to rest first, then speeds up the other way.
-  EXPECT_NEAR(ramp_command({0.5, 0}, {-0.6, 0}, 0.5, 2.0, kStep).x(), 0.5 - 2.0 * kStep, 1e-15);
-  EXPECT_NEAR(ramp_command({0, 0}, {-0.6, 0}, 0.5, 2.0, kStep).x(), -0.5 * kStep, 1e-15);
+  EXPECT_NEAR(ramp_command({0.5, 0}, {-0.6, 0}, 0.5, 2.0, 0, kStep).x(), 0.5 - 2.0 * kStep, 1e-15);
+  EXPECT_NEAR(ramp_command({0, 0}, {-0.6, 0}, 0.5, 2.0, 0, kStep).x(), -0.5 * kStep, 1e-15);
   // Equal rates: exactly ramp_toward, so runs with them are unchanged.
-  EXPECT_EQ(ramp_command({1.0, 0.2}, {0.3, -0.1}, 0.5, 0.5, kStep), ramp_toward({1.0, 0.2}, {0.3, -0.1}, 0.5 * kStep));
+  EXPECT_EQ(ramp_command({1.0, 0.2}, {0.3, -0.1}, 0.5, 0.5, 0, kStep),
+            ramp_toward({1.0, 0.2}, {0.3, -0.1}, 0.5 * kStep));
+}
+
+TEST(ApproachRate, FullFarFromTheCommandThenTheGapOverTheTimeDownToATenth) {
+  EXPECT_EQ(approach_rate(0.5, 0.01, 0), 0.5) << "no approach time: the straight ramp to the end";
+  EXPECT_EQ(approach_rate(0.5, 0.7, 0.5), 0.5) << "farther than rate * time: the ramp's own rate";
+  EXPECT_DOUBLE_EQ(approach_rate(0.5, 0.1, 0.5), 0.2) << "within it: the gap over the time";
+  EXPECT_DOUBLE_EQ(approach_rate(0.5, 0.01, 0.5), 0.05) << "never under a tenth, so the ramp ends";
+}
+
+TEST(RampCommand, EasesIntoTheCommandAndStillReachesIt) {
+  // From rest to 1 m/s at 0.5 m/s^2 with a 0.5 s approach: straight for
+  // the first 0.75 m/s, then slower, and the command exactly within 5 s.
+  Vec2 ramped = Vec2::Zero();
+  double t = 0;
+  for (; ramped.x() < 0.75 - 1e-12; t += kStep) ramped = ramp_command(ramped, {1.0, 0}, 0.5, 0.5, 0.5, kStep);
+  EXPECT_NEAR(t, 1.5, kStep);
+  const Vec2 next = ramp_command(ramped, {1.0, 0}, 0.5, 0.5, 0.5, kStep);
+  EXPECT_LT(next.x() - ramped.x(), 0.5 * kStep) << "within rate * time of the command it eases";
+  for (int i = 0; i < 700; ++i) ramped = ramp_command(ramped, {1.0, 0}, 0.5, 0.5, 0.5, kStep);
+  EXPECT_EQ(ramped, Vec2(1.0, 0));
+  // Slowing down eases the same way, at the deceleration.
+  const Vec2 slowing = ramp_command({0.1, 0}, {0, 0}, 0.5, 1.0, 0.5, kStep);
+  EXPECT_NEAR(slowing.x(), 0.1 - 0.2 * kStep, 1e-15);
 }
 
 TEST(SpeedLoop, InThesisModePlacementAimsAtTheCommandItself) {

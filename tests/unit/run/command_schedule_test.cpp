@@ -103,9 +103,11 @@ TEST(CommandSchedule, SteeringMistakesNameTheKey) {
   EXPECT_PREFIX(error_of("[[command]]\nat_s = 0\nspeed = 0.5\nheading_deg = 400\n", spatial), "cmds.toml: command[1].heading_deg: must be");
   EXPECT_PREFIX(error_of("[[command]]\nat_s = 0\nspeed = 0.5\ntrack = 1\n", spatial), "cmds.toml: command[1].track: must be true or false");
   // An entry's own track sets the limit its speed is checked against.
-  EXPECT_EQ(error_of("[[command]]\nat_s = 0\nspeed = 0.95\ntrack = true\n", spatial),
+  EXPECT_EQ(error_of("[[command]]\nat_s = 0\nspeed = 1.1\ntrack = true\n", spatial), "");
+  EXPECT_EQ(error_of("[[command]]\nat_s = 0\nspeed = 1.1\ntrack = true\n",
+                     test::shipped_robot("monopod3d.toml", {{"controller.track_max_speed", "0.9"}})),
             "cmds.toml: command[1].speed: must be within [-0.9, 0.9] m/s (controller.track_max_speed of " +
-                spatial.source + "), got 0.95");
+                spatial.source + "), got 1.1");
 }
 
 TEST(CommandSchedule, PushesAloneOrWithACommand) {

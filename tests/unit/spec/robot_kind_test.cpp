@@ -18,7 +18,7 @@ namespace {
 // one-legged hopper with gaits.
 const std::vector<RobotKind> kTripod = {
     {"tripod", {3}, 3, KeyGroup::Common | KeyGroup::AlternatingLegs, {}},
-    {"hopper", {2}, 1, KeyGroup::Common | KeyGroup::MonopodThrust, {"in place", "forward"}},
+    {"hopper", {2}, 1, KeyGroup::Common | KeyGroup::Monopod, {"in place", "forward"}},
 };
 
 std::string tripod_file(const std::string& hips, int dim = 3) {
@@ -85,7 +85,7 @@ TEST(RobotKind, FindsKindsAndNamesThemAndTheirGaits) {
     EXPECT_EQ(std::string(e.what()), "gait \"trot\": unknown (known gaits: in place, forward)");
   }
   EXPECT_TRUE(holds(kTripod[0].key_groups, KeyGroup::AlternatingLegs));
-  EXPECT_FALSE(holds(kTripod[0].key_groups, KeyGroup::MonopodThrust));
+  EXPECT_FALSE(holds(kTripod[0].key_groups, KeyGroup::Monopod));
 }
 
 }  // namespace

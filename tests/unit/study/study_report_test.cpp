@@ -263,7 +263,7 @@ TEST(StudyMarkdown, ASpeedStudyTablesCommandedAgainstAchievedAndWhatItLeftOut) {
                            "| 0.3 | 0.155 | 0.299 |\n| 0.6 | 0.310 | 0.601 |\n| 1.2 | 0.620 | - |\n"))
       << md;
   EXPECT_TRUE(contains(md, "Left out, beyond the mode's speed limit:\n\n- controller.track=true;command.speed=1.2: "
-                           "command.speed must be within [-1, 1] m/s (controller.track_max_speed of"))
+                           "command.speed must be within [-1.1, 1.1] m/s (controller.track_max_speed of"))
       << md;
 }
 

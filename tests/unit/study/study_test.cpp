@@ -62,7 +62,7 @@ TEST(StudyCommandKeys, AModeBySpeedGridVariesTheSpeedFastestAndLeavesOutWhatAMod
   EXPECT_EQ(s.cases[4].parameter_values, (std::vector<std::string>{"true", "0.6"}));
   ASSERT_EQ(s.skipped_cases.size(), 1u);
   EXPECT_TRUE(contains(s.skipped_cases[0], "controller.track=true;command.speed=1.2: command.speed must be within "
-                                           "[-1, 1] m/s (controller.track_max_speed of"))
+                                           "[-1.1, 1.1] m/s (controller.track_max_speed of"))
       << s.skipped_cases[0];
 }
 
@@ -77,8 +77,8 @@ TEST(StudyCommandKeys, CasesSetSpeedAndHeadingAndTheOthersShowTheirDefaults) {
             (std::vector<std::string>{"controller.track", "command.speed", "command.heading_deg"}));
   // Unset: the executables' default speed, min(max_speed 1.2, the limit in force), and heading 0.
   EXPECT_EQ(s.cases[0].parameter_values, (std::vector<std::string>{"false", "1.2", "0"}));
-  EXPECT_EQ(s.cases[1].parameter_values, (std::vector<std::string>{"true", "0.9", "0"}));  // track_max_speed 0.9
-  EXPECT_EQ(s.cases[1].command.speed_mps, 0.9);
+  EXPECT_EQ(s.cases[1].parameter_values, (std::vector<std::string>{"true", "1.2", "0"}));  // track_max_speed 1.2
+  EXPECT_EQ(s.cases[1].command.speed_mps, 1.2);
   EXPECT_EQ(s.cases[2].parameter_values, (std::vector<std::string>{"false", "0.5", "90"}));
   EXPECT_EQ(s.cases[2].command.speed_mps, 0.5);
   EXPECT_EQ(s.cases[2].command.heading_deg, 90);
@@ -100,8 +100,8 @@ TEST(StudyCommandKeys, ASpeedBeyondTheLimitInForceIsAnErrorInACase) {
             "inline.toml: case fast: command.speed: must be within [-1.2, 1.2] m/s (controller.max_speed of " +
                 std::string(HOPSIM_SOURCE_DIR) + "/robots/monopod2d.toml), got 1.5");
   const std::string tracking =
-      error_of(std::string(kMonopod2d) + "[[case]]\nid = \"t\"\ncontroller.track = true\ncommand.speed = 1.1\n");
-  EXPECT_TRUE(contains(tracking, "inline.toml: case t: command.speed: must be within [-1, 1] m/s "
+      error_of(std::string(kMonopod2d) + "[[case]]\nid = \"t\"\ncontroller.track = true\ncommand.speed = 1.15\n");
+  EXPECT_TRUE(contains(tracking, "inline.toml: case t: command.speed: must be within [-1.1, 1.1] m/s "
                                  "(controller.track_max_speed of"))
       << tracking;
 }
