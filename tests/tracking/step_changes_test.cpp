@@ -165,6 +165,20 @@ TEST(StepChanges, TheBoundSettlesFasterWithItsIntegralHeldWhileTheCommandRamps) 
                             55, 15);
 }
 
+// The bounds asked to ease into each new command over 1 s
+// (controller.track_approach_time 1.0; README, Driving): the ramp's end no
+// longer leaves them to overshoot what they lagged. Measured, 20 runs: 3D
+// 71 of 80 changes within 3 s (18, 20, 14, 19 of 20), none falls, against
+// 7 of 76 shipped; 2D 72 of 80 (16, 18, 18, 20) against 6. Bands: the
+// measured counts give or take a few runs; the second guards that the test
+// still compares the two.
+TEST(StepChanges, TheBoundsSettleMostChangesEasedIntoTheCommand) {
+  expect_settles_more_often("3D bound", "quadruped3d.toml", "bound", {{"controller.track_approach_time", "1.0"}}, 64,
+                            15);
+  expect_settles_more_often("2D bound", "quadruped2d.toml", "bound", {{"controller.track_approach_time", "1.0"}}, 64,
+                            15);
+}
+
 // The 3D trot asked to limit its stance pitch torque in tracking mode
 // (controller.track_pitch_torque_limit 150 N m) and to place its feet with
 // k6 0.12 (README, Driving): its stride speeds wander less, and more changes
