@@ -122,8 +122,8 @@ TEST(StepChanges, TheBipedSettlesWithinThreeSecondsOfEachChange) {
 // The monopods with their tracking gains (README, Driving: the stance speed
 // share 0.2, the flight leg servo 300 N m/rad, the ramp's 0.5 s approach)
 // settle every step down within 3 s and many steps up to their top speed
-// (1.1 m/s in 2D, 1.2 in 3D), where their stride speeds wander by up to 0.1
-// m/s, the whole band. Measured: 2D 14, 20, 8, 20 of 20; 3D 13, 20, 10, 20.
+// (1.1 m/s in 2D, 1.2 in 3D), where the stride speed of many runs swings
+// about the command by as much as the band, every 2.5 s or so. Measured: 2D 14, 20, 8, 20 of 20; 3D 13, 20, 10, 20.
 // Without the three (the speed loop's integral alone) one run of 20 falls
 // in each at these top speeds (so the limits were 1.0 and 0.9 m/s), and 0
 // and 1 of the other runs' 76 changes settle. Bands: every step down, as the target; the
