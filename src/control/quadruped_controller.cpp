@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -191,6 +192,7 @@ QuadrupedController::Frame QuadrupedController::frame(const Estimate& e, Control
   f.pitch_k3 = carried_rocking_ == Gait::RockingAxis::Pitch ? gains_.k3_pitch_after_bound : gains_.k3;
   f.pitch_torque_limit = targets.tracking ? std::min(gains_.pitch_torque_limit, gains_.track_pitch_torque_limit)
                                           : gains_.pitch_torque_limit;
+  f.lone_foot_force = targets.tracking ? gains_.track_lone_foot_force : std::numeric_limits<double>::infinity();
   return f;
 }
 
@@ -274,12 +276,16 @@ void QuadrupedController::stand(const Estimate& e, const Frame& f, const Virtual
   }
   std::array<AxisPair, kMaxLegs> torque{};
   std::array<double, kMaxLegs> slider_force{};
+  const bool all_down =
+      std::all_of(group.legs.begin(), group.legs.end(), [&](int leg) { return e.legs[leg].raw_contact; });
   for (size_t i = 0; i < n; ++i) {
     const LegEstimate& in = e.legs[group.legs[i]];
     torque[i] = attitude;
     slider_force[i] = active_stance_slider_force(in.slider_position, in.slider_velocity, gains.ks,
                                                  spec_.slider.upper_stop,
                                                  gains.extension_force + liftoff_servo_.added_push());
+    // A foot down alone yields: pushing, it would vault the body over it.
+    if (!all_down && in.raw_contact) slider_force[i] = std::min(slider_force[i], f.lone_foot_force);
     if (gait_.cancel_thrust_moment) {
       const AxisPair feed_forward = thrust_moment_hip_torque(group.centre, slider_force[i]);
       for (int axis = 0; axis < axis_count_; ++axis) torque[i][axis] += feed_forward[axis];

@@ -156,6 +156,11 @@ const std::vector<RobotKey>& robot_schema() {
         "tracking mode: the stance attitude torque about y saturates here too (the lower limit holds; inf: none)",
         {0, kInf, true, false, true}, {0, 1e5, false, false, true}}, kVirtualLegs,
        HOPSIM_FIELD(double, controller.track_pitch_torque_limit)},
+      {{"controller.track_lone_foot_force", Number, "N",
+        "tracking mode: a standing foot whose partner in its group is not down pushes with at most this, so "
+        "its slider yields and the body settles onto the partner (inf: the thesis's thrust on every standing foot)",
+        {0, kInf, false, false, true}, {0, 1e5, false, false, true}}, kVirtualLegs,
+       HOPSIM_FIELD(double, controller.track_lone_foot_force)},
       {{"controller.pronk_stiffness", Number, "N/m", "pronk: each standing leg a spring of this stiffness about its full length",
         non_negative(), closed(0, 1e6)}, kVirtualLegs, HOPSIM_FIELD(double, controller.pronk_stiffness)},
       {{"controller.pronk_thrust", Number, "N", "pronk: extra push while a standing leg extends", non_negative(), kForce},

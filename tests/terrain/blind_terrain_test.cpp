@@ -36,7 +36,7 @@ struct Figures {
 // 23 m at the running speed, plus 3 s: 20 m past the terrain's start at 3 m.
 double duration_for(const Robot& robot) { return 23.0 / robot.speed + 3; }
 
-Figures run_blind(const Robot& robot, const std::string& terrain_file, double scale) {
+Figures run_blind(const Robot& robot, const std::string& terrain_file, double scale, int runs = kRuns) {
   std::vector<Override> overrides = {{"controller.track", "true"}};
   if (robot.adapt_to_ground) overrides.push_back({"controller.adapt_to_ground", "true"});  // a quadruped key
   overrides.insert(overrides.end(), robot.overrides.begin(), robot.overrides.end());
@@ -48,13 +48,13 @@ Figures run_blind(const Robot& robot, const std::string& terrain_file, double sc
   request.gait = robot.gait;
   request.duration_s = duration_for(robot);
   request.terrain = terrain;
-  const test::Ensemble ensemble = test::run_ensemble(spec, request, kRuns);
+  const test::Ensemble ensemble = test::run_ensemble(spec, request, runs);
   Figures figures;
   figures.falls = ensemble.falls;
   for (const Summary& s : ensemble.summaries)
     if (!(s.number("fell") > 0) && s.number("speed_x_mean_mps") < 0.5 * robot.speed) ++figures.stalls;
   std::printf("%s %s%s on %s x %g: falls %d/%d, stalls %d\n", robot.file, robot.gait,
-              robot.adapt_to_ground ? " adapting" : "", terrain_file.c_str(), scale, figures.falls, kRuns, figures.stalls);
+              robot.adapt_to_ground ? " adapting" : "", terrain_file.c_str(), scale, figures.falls, runs, figures.stalls);
   return figures;
 }
 
@@ -86,7 +86,8 @@ TEST(BlindTerrain, Biped) { expect_blind({"biped.toml", "", 1.0}, {0, 0, 0, 0, 2
 // (120 runs: 1 fall against 7; README, Terrain), and nothing else falls.
 TEST(BlindTerrain, BipedAdaptingToTheGround) { expect_blind({"biped.toml", "", 1.0, true}, {0, 0, 0, 0, 0}); }
 // The quadruped's gaits fall short: the 3D trot and pace climb the slope
-// badly (16 and 20 of 20), the pace trips on the step up (15), the 3D bound
+// badly (16 and 20 of 20), the pace trips on the step up (10; 15 before its
+// lone foot yielded, controller.track_lone_foot_force), the 3D bound
 // falls on rough ground (14; 20 before its integral along the heading was
 // bounded, robots/quadruped3d.toml), the 2D trot stops on the climb (20 stalls:
 // thrown back at the slope's foot, it ends standing still with a retracted
@@ -94,7 +95,20 @@ TEST(BlindTerrain, BipedAdaptingToTheGround) { expect_blind({"biped.toml", "", 1
 TEST(BlindTerrain, Quadruped3DTrot) {
   expect_blind({"quadruped3d.toml", "trot", 1.0}, {2, 1, 16, 9, 2}, {0, 0, 3, 0, 0});
 }
-TEST(BlindTerrain, Quadruped3DPace) { expect_blind({"quadruped3d.toml", "pace", 1.0}, {15, 0, 20, 1, 9}); }
+TEST(BlindTerrain, Quadruped3DPace) { expect_blind({"quadruped3d.toml", "pace", 1.0}, {10, 1, 20, 0, 10}); }
+// A side pair of the pace that lands one foot first on the step vaults over
+// that foot, whose slider the thesis's thrust holds at its upper stop, and
+// rolls over within 2 s. In tracking mode that foot yields until its
+// partner is down (controller.track_lone_foot_force 0 in the pace's
+// section). Measured on the 5 cm step up, 60 runs: 23 falls so, 42 with
+// the thrust (inf). Bands: the measured counts give or take a few runs.
+TEST(BlindTerrain, ThePaceTripsLessOnAStepWhenItsLoneFootYields) {
+  const Robot pace{"quadruped3d.toml", "pace", 1.0};
+  Robot pushing = pace;
+  pushing.overrides = {{"controller.track_lone_foot_force", "inf"}};
+  EXPECT_LE(run_blind(pace, "step_up_5cm.toml", 1, 60).falls, 28);
+  EXPECT_GE(run_blind(pushing, "step_up_5cm.toml", 1, 60).falls, 36);
+}
 TEST(BlindTerrain, Quadruped3DBound) { expect_blind({"quadruped3d.toml", "bound", 1.0}, {0, 0, 3, 3, 14}); }
 TEST(BlindTerrain, Quadruped2DTrot) {
   expect_blind({"quadruped2d.toml", "trot", 1.0}, {3, 0, 0, 8, 0}, {3, 0, 20, 2, 2});

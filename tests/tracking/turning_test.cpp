@@ -2,8 +2,9 @@
 // 1.0 m/s (the 3D monopod at 0.9, its top speed before its tracking gains), tracking mode. Measured
 // (README, Driving): the trot ends within 1.1 deg of a 90 deg heading and
 // turns at 29.9-30.1 deg/s told 30; the pace, steering with its stiffer yaw
-// gains, ends within 2.9 deg of the heading and 4.3 deg of the turning one
-// (20 runs; 10 runs here); the bound, steering with a stiffer roll servo
+// gains, ends within 3.6 deg of the heading and 2.6 deg of the turning one
+// (20 runs; 10 runs here; 2.9 and 4.3 before its lone foot yielded,
+// controller.track_lone_foot_force); the bound, steering with a stiffer roll servo
 // and yaw gains, ends within 2.1 and 3.6 deg (20 runs; with neither, 3
 // and 9 of 20 fell); the monopod's direction of travel is
 // within 0.1 deg of a 135 deg heading and 2.2 deg of one turning at 30

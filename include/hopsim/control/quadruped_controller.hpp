@@ -76,6 +76,9 @@ class QuadrupedController final : public Controller {
     // The stance torque about y saturates here: pitch_torque_limit, and in
     // tracking mode track_pitch_torque_limit too.
     double pitch_torque_limit = 0;  // N m
+    // Most a standing foot pushes while a partner in its group is not down:
+    // track_lone_foot_force in tracking mode, inf (the thesis's thrust) otherwise.
+    double lone_foot_force = 0;  // N
   };
   // Whether a switch into a gait of one group may happen at this liftoff.
   bool can_fly_into(const Estimate& e, const Gait& gait) const;

@@ -174,6 +174,32 @@ TEST(QuadrupedController, AFootNotYetDownKeepsItsPartnersAngleInsteadOfTheStance
   EXPECT_GT(std::abs(both.legs[1].hip_torque[kAxisX]), 100);  // k4 * roll rate and the thrust feed-forward
 }
 
+TEST(QuadrupedController, ATrackingPaceFootDownAloneYieldsUntilItsPartnerLands) {
+  // controller.track_lone_foot_force (0 in the pace's section): in tracking
+  // mode the foot of a standing pair whose partner is not down pushes with
+  // at most that; thesis mode keeps the thesis's thrust on it.
+  HalfLandedPair thesis;
+  const RobotSpec tracking_spec = test::shipped_robot("quadruped3d.toml", {{"controller.track", "true"}}, "pace");
+  ASSERT_EQ(tracking_spec.controller.track_lone_foot_force, 0.0);
+  HalfLandedPair tracking;
+  tracking.controller = make_controller(tracking_spec, MotionCommand{}, "pace");
+  const LegEstimate& alone = thesis.estimate.legs[0];
+  const ControllerSpec& gains = thesis.spec.controller;
+  const double thrust = active_stance_slider_force(alone.slider_position, alone.slider_velocity, gains.ks,
+                                                   thesis.spec.slider.upper_stop, gains.extension_force);
+  ASSERT_GT(thrust, 100);
+  EXPECT_DOUBLE_EQ(thesis.controller->update(thesis.estimate).command.legs[0].slider_force, thrust);
+  EXPECT_DOUBLE_EQ(tracking.controller->update(tracking.estimate).command.legs[0].slider_force, 0.0);
+  // Both feet down: both push as the thesis's do.
+  for (HalfLandedPair* pair : {&thesis, &tracking}) {
+    pair->estimate.legs[1].raw_contact = true;
+    pair->estimate.legs[1].phase = Phase::Ground;
+  }
+  const Command both = tracking.controller->update(tracking.estimate).command;
+  EXPECT_DOUBLE_EQ(both.legs[0].slider_force, thrust);
+  EXPECT_DOUBLE_EQ(both.legs[1].slider_force, thrust);
+}
+
 // Groups of one and three legs, the three standing, the body level and at
 // rest but yawed by 0.1 rad and turning at -0.2 rad/s.
 const Gait& three_and_one() {
