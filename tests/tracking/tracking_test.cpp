@@ -65,7 +65,7 @@ INSTANTIATE_TEST_SUITE_P(
                     Robot{"monopod3d", "monopod3d.toml", "", {0, 0.3, 0.6, -0.6, 1.0, 1.2}},
                     Robot{"biped", "biped.toml", "", {0, 0.3, 0.6, -0.6, 1.0, 1.5, 2.0}},
                     Robot{"trot3d", "quadruped3d.toml", "trot", {0, 0.3, 0.6, -0.6, 1.0, 1.5}},
-                    Robot{"pace3d", "quadruped3d.toml", "pace", {0, 0.3, 0.6, -0.6, 1.0, 1.4}},
+                    Robot{"pace3d", "quadruped3d.toml", "pace", {0, 0.3, 0.6, -0.6, 1.0, 1.5}},
                     Robot{"bound3d", "quadruped3d.toml", "bound", {0, 0.3, 0.6, -0.6, 1.0, 1.1}},
                     Robot{"trot2d", "quadruped2d.toml", "trot", {0, 0.3, 0.6, -0.6, 1.0, 1.5, 1.9}},
                     Robot{"bound2d", "quadruped2d.toml", "bound", {0, 0.3, 0.6, -0.6, 1.0}}),
