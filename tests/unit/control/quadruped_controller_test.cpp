@@ -191,10 +191,8 @@ TEST(QuadrupedController, ATrackingPaceFootDownAloneYieldsUntilItsPartnerLands) 
   EXPECT_DOUBLE_EQ(thesis.controller->update(thesis.estimate).command.legs[0].slider_force, thrust);
   EXPECT_DOUBLE_EQ(tracking.controller->update(tracking.estimate).command.legs[0].slider_force, 0.0);
   // Both feet down: both push as the thesis's do.
-  for (HalfLandedPair* pair : {&thesis, &tracking}) {
-    pair->estimate.legs[1].raw_contact = true;
-    pair->estimate.legs[1].phase = Phase::Ground;
-  }
+  tracking.estimate.legs[1].raw_contact = true;
+  tracking.estimate.legs[1].phase = Phase::Ground;
   const Command both = tracking.controller->update(tracking.estimate).command;
   EXPECT_DOUBLE_EQ(both.legs[0].slider_force, thrust);
   EXPECT_DOUBLE_EQ(both.legs[1].slider_force, thrust);
