@@ -193,6 +193,8 @@ QuadrupedController::Frame QuadrupedController::frame(const Estimate& e, Control
   f.pitch_torque_limit = targets.tracking ? std::min(gains_.pitch_torque_limit, gains_.track_pitch_torque_limit)
                                           : gains_.pitch_torque_limit;
   f.lone_foot_force = targets.tracking ? gains_.track_lone_foot_force : std::numeric_limits<double>::infinity();
+  f.roll_rate_limit = targets.tracking ? gains_.track_roll_rate_limit_deg_s * std::numbers::pi / 180
+                                       : std::numeric_limits<double>::infinity();
   return f;
 }
 
@@ -269,10 +271,14 @@ void QuadrupedController::stand(const Estimate& e, const Frame& f, const Virtual
                              gains.k5),
       -f.pitch_torque_limit, f.pitch_torque_limit);
   if (axis_count_ == 2) {
-    // About x with the frame's roll stiffness (Frame::roll_k3).
-    attitude[kAxisX] =
-        stance_attitude_torque(e.angles.roll - tilt.roll, e.angle_rates.x(), -f.velocity.y(), f.roll_k3, gains.k4,
-                               gains.kx5);
+    // About x with the frame's roll stiffness (Frame::roll_k3). The rate is
+    // held within Frame::roll_rate_limit: a pair's sliders that reach their
+    // middle stop a step apart jolt the roll rate to 60-130 deg/s for a step
+    // or two, and the rate term's answer (up to 700 N m a hip) would push
+    // the body sideways by up to 0.6 m/s (README, Pushes).
+    const double roll_rate = std::clamp(e.angle_rates.x(), -f.roll_rate_limit, f.roll_rate_limit);
+    attitude[kAxisX] = stance_attitude_torque(e.angles.roll - tilt.roll, roll_rate, -f.velocity.y(), f.roll_k3,
+                                              gains.k4, gains.kx5);
   }
   std::array<AxisPair, kMaxLegs> torque{};
   std::array<double, kMaxLegs> slider_force{};

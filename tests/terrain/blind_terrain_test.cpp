@@ -88,10 +88,11 @@ TEST(BlindTerrain, BipedAdaptingToTheGround) { expect_blind({"biped.toml", "", 1
 // The quadruped's gaits fall short: the 3D trot and pace climb the slope
 // badly (16 and 20 of 20), the pace trips on the step up (10; 15 before its
 // lone foot yielded, controller.track_lone_foot_force), the 3D bound
-// falls on rough ground (14; 20 before its integral along the heading was
-// bounded, robots/quadruped3d.toml), the 2D trot stops on the climb (20 stalls:
-// thrown back at the slope's foot, it ends standing still with a retracted
-// resting foot on the rising ground).
+// falls on rough ground (10; 14 before its roll rate term was limited, 20
+// before its integral along the heading was bounded, robots/quadruped3d.toml),
+// the 2D trot stops on the climb (20 stalls: thrown back at the slope's
+// foot, it ends standing still with a retracted resting foot on the rising
+// ground).
 TEST(BlindTerrain, Quadruped3DTrot) {
   expect_blind({"quadruped3d.toml", "trot", 1.0}, {2, 1, 16, 9, 2}, {0, 0, 3, 0, 0});
 }
@@ -109,7 +110,9 @@ TEST(BlindTerrain, ThePaceTripsLessOnAStepWhenItsLoneFootYields) {
   EXPECT_LE(run_blind(pace, "step_up_5cm.toml", 1, 60).falls, 28);
   EXPECT_GE(run_blind(pushing, "step_up_5cm.toml", 1, 60).falls, 36);
 }
-TEST(BlindTerrain, Quadruped3DBound) { expect_blind({"quadruped3d.toml", "bound", 1.0}, {0, 0, 3, 3, 14}); }
+TEST(BlindTerrain, Quadruped3DBound) {
+  expect_blind({"quadruped3d.toml", "bound", 1.0}, {0, 0, 3, 0, 10}, {0, 0, 0, 0, 1});
+}
 TEST(BlindTerrain, Quadruped2DTrot) {
   expect_blind({"quadruped2d.toml", "trot", 1.0}, {3, 0, 0, 8, 0}, {3, 0, 20, 2, 2});
 }

@@ -79,6 +79,9 @@ class QuadrupedController final : public Controller {
     // Most a standing foot pushes while a partner in its group is not down:
     // track_lone_foot_force in tracking mode, inf (the thesis's thrust) otherwise.
     double lone_foot_force = 0;  // N
+    // The stance roll servo's rate term sees the roll rate within +-this:
+    // track_roll_rate_limit_deg_s in tracking mode, inf otherwise.
+    double roll_rate_limit = 0;  // rad/s
   };
   // Whether a switch into a gait of one group may happen at this liftoff.
   bool can_fly_into(const Estimate& e, const Gait& gait) const;

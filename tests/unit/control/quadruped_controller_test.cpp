@@ -198,6 +198,32 @@ TEST(QuadrupedController, ATrackingPaceFootDownAloneYieldsUntilItsPartnerLands) 
   EXPECT_DOUBLE_EQ(both.legs[1].slider_force, thrust);
 }
 
+TEST(QuadrupedController, ATrackingBoundsRollServoSeesTheRollRateWithinItsLimit) {
+  // controller.track_roll_rate_limit_deg_s (30 in the bound's section): in
+  // tracking mode the stance roll servo's rate term sees the roll rate
+  // within the limit, so a slider stop's jolt does not push the body
+  // sideways; thesis mode sees the whole rate. A bound pair's hip torque
+  // about x is that servo's alone (its yaw couple acts about y).
+  const Gait& bound = gait_named("bound");
+  constexpr double roll = 0.02, roll_rate = 1.5;  // rad, rad/s (86 deg/s: a stop's jolt)
+  const auto roll_torque = [&](const char* track) {
+    const RobotSpec spec = test::shipped_robot("quadruped3d.toml", {{"controller.track", track}}, "bound");
+    const std::unique_ptr<Controller> controller = make_controller(spec, MotionCommand{}, "bound");
+    Estimate e = airborne(spec, bound);
+    e.angles.roll = roll;
+    e.angle_rates.x() = roll_rate;
+    land(e, bound, 0);
+    const ControllerOutput out = controller->update(e);
+    EXPECT_EQ(out.trace.leg_state, 2);
+    return out.command.legs[bound.groups[0][0]].hip_torque[kAxisX];
+  };
+  const ControllerSpec& gains = test::shipped_robot("quadruped3d.toml", {}, "bound").controller;
+  const double limit = gains.track_roll_rate_limit_deg_s * std::numbers::pi / 180;
+  ASSERT_LT(limit, roll_rate);
+  EXPECT_DOUBLE_EQ(roll_torque("false"), stance_attitude_torque(roll, roll_rate, 0, gains.k3, gains.k4, gains.kx5));
+  EXPECT_DOUBLE_EQ(roll_torque("true"), stance_attitude_torque(roll, limit, 0, gains.k3, gains.k4, gains.kx5));
+}
+
 // Groups of one and three legs, the three standing, the body level and at
 // rest but yawed by 0.1 rad and turning at -0.2 rad/s.
 const Gait& three_and_one() {
