@@ -1,8 +1,9 @@
 // Raibert's square (issue 12 item 4): four waypoints of a 4 m square and
 // back to the start at 0.5 m/s, tracking mode, 20 perturbed runs of 60 s
 // each for the 3D monopod and the quadruped's three gaits. Measured
-// (README, Paths): every waypoint passed within 0.18 m (the bound's worst;
-// the others within 0.08 m), cross-track RMS at most 0.13 m, no fall. The
+// (README, Paths): every waypoint passed within 0.08 m (the bound's 0.18
+// before its roll rate term was limited), cross-track RMS at most 0.13 m,
+// no fall. The
 // bands are the issue's targets: each waypoint within 0.25 m, cross-track
 // RMS at most 0.15 m, 0 falls.
 #include <gtest/gtest.h>
