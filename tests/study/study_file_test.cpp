@@ -95,9 +95,10 @@ TEST(ShippedStudies, EveryShippedStudyLoads) {
     ++count;
   }
   // The four thesis studies, the eight speed studies, the eight push studies
-  // and the 3D bound's over its roll stiffness, and the 24 blind-terrain
-  // studies (a step, a slope and rough ground for each robot and gait).
-  EXPECT_EQ(count, 45u);
+  // and the 3D bound's over its roll stiffness and over its speed term about
+  // x, and the 24 blind-terrain studies (a step, a slope and rough ground for
+  // each robot and gait).
+  EXPECT_EQ(count, 46u);
 }
 
 // Each robot and gait: thesis and tracking mode, from rest to each mode's top
