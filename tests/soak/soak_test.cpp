@@ -4,7 +4,10 @@
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <numeric>
 #include <ostream>
 #include <string>
 
@@ -22,7 +25,8 @@ long peak_rss_kib() {
 }
 
 // CPU time of the steps in an early and a late ten-minute window (the very
-// first minute, with its page faults, left out), and a NaN watch.
+// first minute, with its page faults, left out), minute by minute, and a NaN
+// watch.
 class WindowTimer final : public StepObserver {
  public:
   explicit WindowTimer(double duration_s) : late_start_(duration_s - 600) {}
@@ -32,18 +36,26 @@ class WindowTimer final : public StepObserver {
     finite_ = finite_ && std::isfinite(e.position[0]) && std::isfinite(e.position[2]) && std::isfinite(e.velocity[0]) &&
               std::isfinite(e.angles.pitch) && std::isfinite(e.angles.roll);
     const double now = thread_cpu_seconds();
-    if (t >= 60 && t < 660) early_ += now - previous_;
-    if (t >= late_start_) late_ += now - previous_;
+    if (t >= 60 && t < 660) early_[minute(t - 60)] += now - previous_;
+    if (t >= late_start_) late_[minute(t - late_start_)] += now - previous_;
     previous_ = now;
   }
-  double early() const { return early_; }  // s CPU, simulated minutes 1-11
-  double late() const { return late_; }    // s CPU, the last ten simulated minutes
+  // s CPU, simulated minutes 1-11 and the last ten simulated minutes.
+  double early() const { return std::accumulate(early_.begin(), early_.end(), 0.0); }
+  double late() const { return std::accumulate(late_.begin(), late_.end(), 0.0); }
+  // The cheapest minute of each window: what the steps cost when no other
+  // job on the shared machine slowed this thread down.
+  double early_cheapest_minute() const { return *std::min_element(early_.begin(), early_.end()); }
+  double late_cheapest_minute() const { return *std::min_element(late_.begin(), late_.end()); }
   bool finite() const { return finite_; }
 
  private:
+  static size_t minute(double seconds_into_window) {
+    return std::min<size_t>(9, static_cast<size_t>(seconds_into_window / 60));
+  }
   double late_start_;
   double previous_ = thread_cpu_seconds();
-  double early_ = 0, late_ = 0;
+  std::array<double, 10> early_{}, late_{};
   bool finite_ = true;
 };
 
@@ -77,12 +89,17 @@ TEST_P(Soak, HoldsForAnHourWithFlatCostAndMemory) {
   EXPECT_TRUE(timer.finite());
   // The statistics keep a few numbers per hop (~8,000 hops an hour): far below 4 MiB.
   EXPECT_LT(rss_after_hour - rss_after_10_minutes, 4096) << "KiB of growth from 10 to 60 minutes";
-  // Same work per step throughout: ten-minute windows within a factor 1.5 either
-  // way (CPU time of this thread; measured within 10 % of each other).
-  EXPECT_LT(timer.late(), 1.5 * timer.early());
-  EXPECT_GT(timer.late(), timer.early() / 1.5);
-  std::printf("%s %s: minutes 1-11 %.3f s CPU, last 10 %.3f s; peak RSS %ld -> %ld KiB\n", GetParam().robot_file,
-              GetParam().gait, timer.early(), timer.late(), rss_after_10_minutes, rss_after_hour);
+  // Same work per step throughout: the cheapest minute of each ten-minute
+  // window within a factor 1.5 either way (CPU time of this thread). The
+  // windows' totals are measured within 10 % of each other, but another job
+  // on the shared machine once inflated a whole window's by 55 % (2D trot,
+  // 2.98 s against 1.92; alone 1.96 against 1.96); a cost that grew with the
+  // run would raise every minute of the late window.
+  EXPECT_LT(timer.late_cheapest_minute(), 1.5 * timer.early_cheapest_minute());
+  EXPECT_GT(timer.late_cheapest_minute(), timer.early_cheapest_minute() / 1.5);
+  std::printf("%s %s: minutes 1-11 %.3f s CPU (cheapest minute %.4f), last 10 %.3f s (%.4f); peak RSS %ld -> %ld KiB\n",
+              GetParam().robot_file, GetParam().gait, timer.early(), timer.early_cheapest_minute(), timer.late(),
+              timer.late_cheapest_minute(), rss_after_10_minutes, rss_after_hour);
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryRobotAndGait, Soak,
