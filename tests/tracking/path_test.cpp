@@ -3,9 +3,8 @@
 // each for the 3D monopod and the quadruped's three gaits. Measured
 // (README, Paths): every waypoint passed within 0.08 m (the bound's 0.18
 // before its roll rate term was limited), cross-track RMS at most 0.13 m,
-// no fall. The
-// bands are the targets: each waypoint within 0.25 m, cross-track
-// RMS at most 0.15 m, 0 falls.
+// no fall. The bands are the targets: each waypoint within 0.25 m,
+// cross-track RMS at most 0.15 m, 0 falls.
 #include <gtest/gtest.h>
 
 #include "ensemble.hpp"

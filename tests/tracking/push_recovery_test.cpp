@@ -67,7 +67,8 @@ TEST(PushRecovery, TheTracking3DBoundPushedSidewaysStaysUpWithItsRollRateTermLim
   int limited_falls = 0, unlimited_falls = 0;
   for (double direction : {90.0, 135.0, 225.0, 270.0})
     for (double impulse : {15.0, 20.0}) {
-      const int limited = falls_pushed(shipped, impulse, direction), before = falls_pushed(unlimited, impulse, direction);
+      const int limited = falls_pushed(shipped, impulse, direction),
+                before = falls_pushed(unlimited, impulse, direction);
       std::printf("tracking bound pushed at %g deg, %g N s: falls %d/%d (the roll rate unlimited: %d)\n", direction,
                   impulse, limited, kRuns, before);
       limited_falls += limited;

@@ -157,8 +157,9 @@ TEST(StepChanges, The3DMonopodSettlesEveryStepDownAndManyUp) { expect_monopod_se
 // slow down at 1.0 m/s^2 (README, Driving): 63 of the 80 changes settle
 // within 3 s (62 before its roll rate term was limited: 10, 20, 16 and 16 of
 // 20), none falls; with the shipped file (learning during the ramps, slowing
-// at 0.5) 9 of 76 (7 before), and 1 run of 20 fell. Bands: the measured counts give or take a few runs; the second
-// guards that the test still compares the two.
+// at 0.5) 9 of 76 (7 before), and 1 run of 20 fell. Bands: the measured
+// counts give or take a few runs; the second guards that the test still
+// compares the two.
 TEST(StepChanges, TheBoundSettlesFasterWithItsIntegralHeldWhileTheCommandRamps) {
   expect_settles_more_often("3D bound", "quadruped3d.toml", "bound",
                             {{"controller.track_integral_while_ramping", "false"}, {"controller.track_deceleration", "1.0"}},
@@ -170,9 +171,8 @@ TEST(StepChanges, TheBoundSettlesFasterWithItsIntegralHeldWhileTheCommandRamps) 
 // longer leaves them to overshoot what they lagged. Measured, 20 runs: 3D
 // 70 of 80 changes within 3 s (71 before its roll rate term was limited:
 // 18, 20, 14, 19 of 20), none falls, against 9 of 76 shipped (7); 2D 72 of
-// 80 (16, 18, 18, 20) against 6. Bands: the
-// measured counts give or take a few runs; the second guards that the test
-// still compares the two.
+// 80 (16, 18, 18, 20) against 6. Bands: the measured counts give or take a
+// few runs; the second guards that the test still compares the two.
 TEST(StepChanges, TheBoundsSettleMostChangesEasedIntoTheCommand) {
   expect_settles_more_often("3D bound", "quadruped3d.toml", "bound", {{"controller.track_approach_time", "1.0"}}, 64,
                             15);

@@ -7,9 +7,9 @@
 // controller.track_lone_foot_force); the bound, steering with a stiffer roll servo
 // and yaw gains, ends within 1.2 and 2.6 deg (20 runs; 2.1 and 3.6 before
 // its roll rate term was limited, controller.track_roll_rate_limit_deg_s;
-// with neither steering gain, 3 and 9 of 20 fell); the monopod's direction of travel is
-// within 0.1 deg of a 135 deg heading and 2.2 deg of one turning at 30
-// deg/s. The bands are the targets (5 deg, 10 % of the rate).
+// with neither steering gain, 3 and 9 of 20 fell); the monopod's direction
+// of travel is within 0.1 deg of a 135 deg heading and 2.2 deg of one
+// turning at 30 deg/s. The bands are the targets (5 deg, 10 % of the rate).
 #include <gtest/gtest.h>
 
 #include <cmath>

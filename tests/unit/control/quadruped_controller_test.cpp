@@ -217,7 +217,8 @@ TEST(QuadrupedController, ATrackingBoundsRollServoSeesTheRollRateWithinItsLimit)
     EXPECT_EQ(out.trace.leg_state, 2);
     return out.command.legs[bound.groups[0][0]].hip_torque[kAxisX];
   };
-  const ControllerSpec& gains = test::shipped_robot("quadruped3d.toml", {}, "bound").controller;
+  const RobotSpec thesis = test::shipped_robot("quadruped3d.toml", {}, "bound");
+  const ControllerSpec& gains = thesis.controller;
   const double limit = gains.track_roll_rate_limit_deg_s * std::numbers::pi / 180;
   ASSERT_LT(limit, roll_rate);
   EXPECT_DOUBLE_EQ(roll_torque("false"), stance_attitude_torque(roll, roll_rate, 0, gains.k3, gains.k4, gains.kx5));
