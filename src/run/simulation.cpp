@@ -81,6 +81,16 @@ bool Simulation::advance(StepObserver* observer) {
   return true;
 }
 
+bool Simulation::foot_in_gap() const {
+  const BodyPoses poses = model_.poses();
+  for (int leg = 0; leg < spec_.leg_count(); ++leg) {
+    const size_t slider = static_cast<size_t>(body_index(model_.bodies(), BodyRole::Slider, leg));
+    const Vec3 tip = spec_.foot_tip(poses.poses[slider]);
+    if (terrain_->in_gap(tip[0]) && tip[2] + 2 * spec_.slider.radius < terrain_->surface(tip[0], tip[1])) return true;
+  }
+  return false;
+}
+
 void Simulation::check_fall(const Estimate& e) {
   auto fell = [&](std::string reason) {
     fall_ = {true, e.time, std::move(reason)};
@@ -99,6 +109,11 @@ void Simulation::check_fall(const Estimate& e) {
     fell("left the terrain's extent (" + terrain_->spec().source + ")");
   } else if (terrain_ && e.position[2] < e.ground_height) {
     fell("fell into a gap (the body below the ground's rim)");
+  } else if (terrain_ && !terrain_->spec().gaps.empty() && foot_in_gap()) {
+    // Past this the foot meets the gap's wall, where the height field's
+    // contacts push straight up: a biped's foot 0.3 m down was thrown out
+    // at 20 m/s (seed 10 over gaps_30cm.toml at 1.5 m/s).
+    fell("a foot fell into a gap (its whole cap below the ground's rim)");
   } else if (true_velocity[0] * true_velocity[0] + true_velocity[1] * true_velocity[1] +
                      true_velocity[2] * true_velocity[2] >
                  kMaxSpeed * kMaxSpeed ||

@@ -15,9 +15,8 @@ void TerrainStatistics::on_step(const Simulation& sim) {
       poses = sim.poses();
       posed = true;
     }
-    // The foot: the slider capsule's lower end, along its own axis.
-    const Pose& slider = poses.poses[static_cast<size_t>(body_index(sim.bodies(), BodyRole::Slider, leg))];
-    const Vec3 foot = slider.position - slider.orientation * Vec3(0, 0, spec.slider.length / 2 + spec.slider.radius);
+    const Vec3 foot =
+        spec.foot_tip(poses.poses[static_cast<size_t>(body_index(sim.bodies(), BodyRole::Slider, leg))]);
     ++touchdowns_;
     if (terrain->in_gap(foot[0])) ++touchdowns_in_gaps_;
   }

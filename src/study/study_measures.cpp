@@ -19,12 +19,6 @@ double median(std::vector<double> values) {
   return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
 }
 
-// World x of the slider's tip: its centre minus half its length and its cap along its own z.
-double foot_tip_x(const Pose& slider, const RobotSpec& spec) {
-  const double axis_x = rotation_from_quaternion(slider.orientation)(0, 2);  // the slider's z axis, world x
-  return slider.position[0] - (spec.slider.length / 2 + spec.slider.radius) * axis_x;
-}
-
 }  // namespace
 
 StabilityLimits default_stability_limits() {
@@ -72,7 +66,7 @@ void StudyMeasures::on_step(const Simulation& sim) {
       if (!have_poses) poses = sim.poses(), have_poses = true;
       foot.in_stance = true;
       foot.touchdown_t = t;
-      foot.touchdown_offset = foot_tip_x(poses.poses[static_cast<size_t>(foot.slider)], spec_) - e.position[0];
+      foot.touchdown_offset = spec_.foot_tip(poses.poses[static_cast<size_t>(foot.slider)])[0] - e.position[0];
       foot.touchdown_speed = e.velocity[0];
     } else if (leg.edge.liftoff) {
       if (foot.in_stance && foot.touchdown_t >= window_start_ - 1e-9) {

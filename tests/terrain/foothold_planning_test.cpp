@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <variant>
 
 #include "ensemble.hpp"
 #include "hopsim/run/run.hpp"
@@ -21,7 +22,7 @@ constexpr int kRuns = 20;
 
 struct Figures {
   int falls = 0;
-  int runs_in_gaps = 0;  // runs with a touchdown in a gap
+  int runs_in_gaps = 0;  // runs with a foot in a gap: a touchdown there, or one that dropped in
 };
 
 Figures run_biped(const std::string& terrain_file, double speed, bool plan) {
@@ -34,20 +35,27 @@ Figures run_biped(const std::string& terrain_file, double speed, bool plan) {
   request.plan_footholds = plan;
   const test::Ensemble ensemble = test::run_ensemble(spec, request, kRuns);
   Figures figures{ensemble.falls, 0};
-  for (const Summary& s : ensemble.summaries)
-    if (s.number("touchdowns_in_gaps") > 0) ++figures.runs_in_gaps;
+  for (const Summary& s : ensemble.summaries) {
+    // A foot that drops into a gap ends the run before it touches down there.
+    const SummaryValue* reason = s.find("fall_reason");
+    const bool dropped_in = reason && std::holds_alternative<std::string>(*reason) &&
+                            std::get<std::string>(*reason).rfind("a foot fell into a gap", 0) == 0;
+    if (s.number("touchdowns_in_gaps") > 0 || dropped_in) ++figures.runs_in_gaps;
+  }
   std::printf("biped %g m/s on %s %s: falls %d/%d, runs with a foot in a gap %d\n", speed, terrain_file.c_str(),
               plan ? "planned" : "blind", figures.falls, kRuns, figures.runs_in_gaps);
   return figures;
 }
 
 // 0.3 m gaps every metre at 1.5 m/s, where two steps span a metre: planned,
-// 5 of 20 fall (4 after a foot in a gap); blind, 11. Bands: as measured.
+// 5 of 20 fall, each with a foot dropped into a gap (4 counted before a foot
+// in a gap was a fall: seed 10's was thrown out by the gap's wall); blind, 11,
+// all so. Bands: as measured.
 TEST(FootholdPlanning, BipedOverGapsFallsLessThanBlind) {
   const Figures planned = run_biped("gaps_30cm.toml", 1.5, true);
   const Figures blind = run_biped("gaps_30cm.toml", 1.5, false);
   EXPECT_LE(planned.falls, 5);
-  EXPECT_LE(planned.runs_in_gaps, 4);
+  EXPECT_LE(planned.runs_in_gaps, 5);
   EXPECT_LT(planned.falls, blind.falls) << "what the planner is worth";
 }
 

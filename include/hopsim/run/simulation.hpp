@@ -72,6 +72,7 @@ class Simulation {
  private:
   bool advance(StepObserver* observer);
   void check_fall(const Estimate& e);
+  bool foot_in_gap() const;  // some foot's whole cap is below the rim of a gap it is over
 
   RobotSpec spec_;
   std::shared_ptr<const Terrain> terrain_;

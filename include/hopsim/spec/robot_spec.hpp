@@ -175,6 +175,10 @@ struct RobotSpec {
   const ControllerSpec* controller_for_gait(const std::string& name) const;
   // kg, body, legs and sliders together.
   double total_mass() const { return body.mass + leg_count() * (leg.mass + slider.mass); }
+  // World position of a foot's tip: the slider capsule's lower end, along its own axis.
+  Vec3 foot_tip(const Pose& slider_pose) const {
+    return slider_pose.position - slider_pose.orientation * Vec3(0, 0, slider.length / 2 + slider.radius);
+  }
   // m, hip to foot tip with the slider at this position (the leg's reach).
   double foot_reach(double slider_position) const {
     return slider.offset + slider_position + slider.length / 2 + slider.radius;

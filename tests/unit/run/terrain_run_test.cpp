@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <string>
+#include <variant>
 
 #include "hopsim/core/errors.hpp"
 #include "hopsim/run/run.hpp"
@@ -61,13 +63,42 @@ TEST(TerrainRun, HeightsAreAboveTheGroundUnderTheRobot) {
   EXPECT_NEAR(trot.number("apex_median_m"), run_on(quadruped, nullptr, 20, "trot").number("apex_median_m"), 0.01);
 }
 
+std::string fall_reason(const Summary& s) {
+  const SummaryValue* value = s.find("fall_reason");
+  return value && std::holds_alternative<std::string>(*value) ? std::get<std::string>(*value) : "";
+}
+
+constexpr const char* kFootInGap = "a foot fell into a gap (its whole cap below the ground's rim)";
+
 TEST(TerrainRun, AFootInAGapEndsTheRun) {
   // The thesis's monopod runs at 0.62 m/s, blind: it reaches the gap at 3 m
   // near 4.8 s and its foot drops in.
   const Summary run = run_on(shipped_robot("monopod2d.toml"), terrain_of("[[gap]]\nfrom_x_m = 3\nto_x_m = 3.3\n", 2), 20);
   EXPECT_TRUE(run.number("fell"));
+  EXPECT_EQ(fall_reason(run), kFootInGap);
   EXPECT_LT(run.number("fall_time_s"), 6);
   EXPECT_NEAR(run.number("x_end_m"), 3.1, 0.3);
+}
+
+// The height field's contacts push straight up. A foot that dropped into a
+// gap and then met its far wall was thrown out with the robot at 20 m/s (the
+// biped planned at 1.5 m/s over gaps_30cm.toml, seed 10: its foot 0.3 m
+// down at 4.75 s, "left the sane envelope" at 6.2 s). The run now ends when
+// the foot drops in, before the wall.
+TEST(TerrainRun, AFootThatDropsIntoAGapFallsBeforeTheWallThrowsItOut) {
+  RunRequest request;
+  request.command = forward(1.5);
+  request.duration_s = 10;
+  request.initial = perturbed_start(2, 10, 0.01);
+  request.terrain = std::make_shared<const Terrain>(
+      load_terrain(std::string(HOPSIM_SOURCE_DIR) + "/robots/terrain/gaps_30cm.toml"), 2);
+  request.plan_footholds = true;
+  const Summary run =
+      run_simulation(shipped_robot("biped.toml", {{"controller.track", "true"}}), request).summary;
+  EXPECT_TRUE(run.number("fell"));
+  EXPECT_EQ(fall_reason(run), kFootInGap);
+  EXPECT_LT(run.number("fall_time_s"), 4.75);
+  EXPECT_NEAR(run.number("x_end_m"), 4.1, 0.2) << "over the gap from 4.0 to 4.3 m";
 }
 
 TEST(TerrainRun, TheStartMustBeOnTheGround) {
