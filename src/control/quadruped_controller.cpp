@@ -190,8 +190,13 @@ QuadrupedController::Frame QuadrupedController::frame(const Estimate& e, Control
   // Stiffer about y in the trot after a bound: its pitching dies within 3
   // strides and fewer trots stall (in 3D with the landing clearance's help).
   f.pitch_k3 = carried_rocking_ == Gait::RockingAxis::Pitch ? gains_.k3_pitch_after_bound : gains_.k3;
-  f.pitch_torque_limit = targets.tracking ? std::min(gains_.pitch_torque_limit, gains_.track_pitch_torque_limit)
-                                          : gains_.pitch_torque_limit;
+  f.k6 = targets.tracking ? gains_.track_k6 : gains_.k6;
+  // That trot needs its whole torque about y to damp the bound's pitching:
+  // capped by track_pitch_torque_limit (at 150 N m), the 2D trot's pairs took
+  // up to 3.5 s to hold instead of 0.6 (tracking, 20 runs of bound > trot).
+  const bool tracking_limit = targets.tracking && carried_rocking_ != Gait::RockingAxis::Pitch;
+  f.pitch_torque_limit = tracking_limit ? std::min(gains_.pitch_torque_limit, gains_.track_pitch_torque_limit)
+                                        : gains_.pitch_torque_limit;
   f.lone_foot_force = targets.tracking ? gains_.track_lone_foot_force : std::numeric_limits<double>::infinity();
   f.roll_rate_limit = targets.tracking ? gains_.track_roll_rate_limit_deg_s * std::numbers::pi / 180
                                        : std::numeric_limits<double>::infinity();
@@ -203,8 +208,8 @@ AxisPair QuadrupedController::placement_targets(const Estimate& e, const Frame& 
   const double r = spec_.placement_radius();
   // Eq. 5.9/5.10 with the group's own last stance time (SPEC 5 change (b)).
   const double tg = e.virtual_legs[group.group].ground_time;
-  const Vec2 p = {foot_placement(tg, f.velocity.x(), f.velocity_desired.x(), gains_.k6),
-                  axis_count_ == 2 ? foot_placement(tg, f.velocity.y(), f.velocity_desired.y(), gains_.k6) : 0.0};
+  const Vec2 p = {foot_placement(tg, f.velocity.x(), f.velocity_desired.x(), f.k6),
+                  axis_count_ == 2 ? foot_placement(tg, f.velocity.y(), f.velocity_desired.y(), f.k6) : 0.0};
   // Each foot's offset from its own hip: the same for every leg, so the
   // virtual foot (their mean) lands p from the virtual hip, or from the body
   // centre when the gait centres its feet.

@@ -165,6 +165,8 @@ const std::vector<RobotKey>& robot_schema() {
         "3D, tracking mode: the stance roll servo's rate term sees the roll rate within +-this (inf: as measured)",
         {0, kInf, false, false, true}, {0, 1e5, false, false, true}}, kVirtualLegs,
        HOPSIM_FIELD(double, controller.track_roll_rate_limit_deg_s)},
+      {{"controller.track_k6", Number, "s", "tracking mode: foot placement's speed gain in place of k6", non_negative(),
+        closed(0, 10)}, kVirtualLegs, HOPSIM_FIELD(double, controller.track_k6)},
       {{"controller.pronk_stiffness", Number, "N/m", "pronk: each standing leg a spring of this stiffness about its full length",
         non_negative(), closed(0, 1e6)}, kVirtualLegs, HOPSIM_FIELD(double, controller.pronk_stiffness)},
       {{"controller.pronk_thrust", Number, "N", "pronk: extra push while a standing leg extends", non_negative(), kForce},

@@ -90,9 +90,9 @@ TEST(BlindTerrain, BipedAdaptingToTheGround) { expect_blind({"biped.toml", "", 1
 // lone foot yielded, controller.track_lone_foot_force), the 3D bound
 // falls on rough ground (10; 14 before its roll rate term was limited, 20
 // before its integral along the heading was bounded, robots/quadruped3d.toml),
-// the 2D trot stops on the climb (20 stalls: thrown back at the slope's
-// foot, it ends standing still with a retracted resting foot on the rising
-// ground).
+// the 2D trot stops on the climb (16 stalls and 4 falls; 20 stalls before
+// its tracking gains: thrown back at the slope's foot, it ends standing
+// still with a retracted resting foot on the rising ground).
 TEST(BlindTerrain, Quadruped3DTrot) {
   expect_blind({"quadruped3d.toml", "trot", 1.0}, {2, 1, 16, 9, 2}, {0, 0, 3, 0, 0});
 }
@@ -113,8 +113,11 @@ TEST(BlindTerrain, ThePaceTripsLessOnAStepWhenItsLoneFootYields) {
 TEST(BlindTerrain, Quadruped3DBound) {
   expect_blind({"quadruped3d.toml", "bound", 1.0}, {0, 0, 3, 0, 10}, {0, 0, 0, 0, 1});
 }
+// The 2D trot with its tracking gains (robots/quadruped2d.toml's
+// [gait.trot.controller], which settle its step changes): before them it
+// fell 3, 0, 0, 8, 0 times and stalled 3, 0, 20, 2, 2 times.
 TEST(BlindTerrain, Quadruped2DTrot) {
-  expect_blind({"quadruped2d.toml", "trot", 1.0}, {3, 0, 0, 8, 0}, {3, 0, 20, 2, 2});
+  expect_blind({"quadruped2d.toml", "trot", 1.0}, {1, 0, 4, 1, 2}, {2, 1, 16, 0, 2});
 }
 // The 3D trot with its stance pitch torque held within 150 N m in tracking
 // mode (controller.track_pitch_torque_limit; inf in the shipped file): the
@@ -131,8 +134,10 @@ TEST(BlindTerrain, Quadruped3DTrotWithItsPitchTorqueLimited) {
 TEST(BlindTerrain, Quadruped3DTrotAdaptingToTheGround) {
   expect_blind({"quadruped3d.toml", "trot", 1.0, true}, {6, 0, 3, 1, 2});
 }
+// In 2D since its tracking gains (before them: falls 1, 0, 2, 1, 2; stalls
+// 2, 0, 4, 3, 0): rough ground is their cost.
 TEST(BlindTerrain, Quadruped2DTrotAdaptingToTheGround) {
-  expect_blind({"quadruped2d.toml", "trot", 1.0, true}, {1, 0, 2, 1, 2}, {2, 0, 4, 3, 0});
+  expect_blind({"quadruped2d.toml", "trot", 1.0, true}, {2, 2, 2, 0, 6}, {2, 0, 4, 0, 1});
 }
 TEST(BlindTerrain, Quadruped2DBound) { expect_blind({"quadruped2d.toml", "bound", 1.0}, {0, 0, 1, 0, 3}); }
 

@@ -182,22 +182,34 @@ TEST(StepChanges, TheBoundsSettleMostChangesEasedIntoTheCommand) {
 
 // The 3D trot asked to limit its stance pitch torque in tracking mode
 // (controller.track_pitch_torque_limit 150 N m) and to place its feet with
-// k6 0.12 (README, Driving): its stride speeds wander less, and more changes
-// settle. Measured: 37 of 80 within 3 s (17, 5, 15 and 0 of 20), none
-// falls; shipped 5 of 80. Bands: the measured counts give or take a few
+// track_k6 0.12 (README, Driving): its stride speeds wander less, and more
+// changes settle. Measured: 37 of 80 within 3 s (17, 5, 15 and 0 of 20),
+// none falls; shipped 5 of 80. Bands: the measured counts give or take a few
 // runs; the second guards that the test still compares the two.
 TEST(StepChanges, TheTrotSettlesMoreOftenWithItsPitchTorqueLimited) {
   expect_settles_more_often("3D trot", "quadruped3d.toml", "trot",
-                            {{"controller.track_pitch_torque_limit", "150"}, {"controller.k6", "0.12"}}, 30, 12);
+                            {{"controller.track_pitch_torque_limit", "150"}, {"controller.track_k6", "0.12"}}, 30, 12);
 }
-// The 2D trot with the same two and slowing down at 1.0 m/s^2: 63 of 80
-// (13, 15, 20 and 15 of 20), none falls; shipped 10 of 80 (1, 2, 7, 0).
-TEST(StepChanges, ThePlanarTrotSettlesMostChangesWithItsPitchTorqueLimited) {
-  expect_settles_more_often("2D trot", "quadruped2d.toml", "trot",
-                            {{"controller.track_pitch_torque_limit", "150"},
-                             {"controller.k6", "0.12"},
-                             {"controller.track_deceleration", "1.0"}},
-                            55, 15);
+
+// The 2D trot's tracking gains (its [gait.trot.controller]: track_k6 0.14,
+// track_pitch_torque_limit 200 N m, track_deceleration 1.0 m/s^2; README,
+// Driving) settle nearly every change. Measured: 79 of 80 within 3 s (20,
+// 20, 20 and 19 of 20), none falls; with k6, no limit and the 0.5 m/s^2 ramp
+// down, as before them, 10 of 80 (1, 2, 7, 0). Bands: the measured count
+// less a few runs; the second guards that the test still compares the two.
+TEST(StepChanges, ThePlanarTrotSettlesMostChangesWithItsTrackingGains) {
+  const Settling shipped = settle("quadruped2d.toml", "trot", {});
+  const Settling without = settle("quadruped2d.toml", "trot",
+                                  {{"controller.track_k6", "0.07"},
+                                   {"controller.track_pitch_torque_limit", "inf"},
+                                   {"controller.track_deceleration", "0.5"}});
+  std::printf("2D trot, changes settled within 3 s: %d of %zu shipped (%d falls), %d of %zu without its tracking "
+              "gains (%d falls)\n",
+              settled_within_three_seconds(shipped), 4 * shipped.times.size(), shipped.falls,
+              settled_within_three_seconds(without), 4 * without.times.size(), without.falls);
+  EXPECT_EQ(shipped.falls, 0);
+  EXPECT_GE(settled_within_three_seconds(shipped), 74);
+  EXPECT_LE(settled_within_three_seconds(without), 15);
 }
 
 }  // namespace

@@ -62,6 +62,7 @@ class QuadrupedController final : public Controller {
   // What every leg law of one step needs, in the heading frame.
   struct Frame {
     Vec2 velocity = Vec2::Zero(), velocity_desired = Vec2::Zero();  // m/s, heading frame (x forward)
+    double k6 = 0;                        // s, eq. 5.9/5.10's speed gain: track_k6 in tracking mode, k6 otherwise
     double max_angle = 0;                 // rad, hip stops
     double heading_desired = 0, turn_rate_desired = 0;  // rad, rad/s: the command's frame, which the body turns to
     // The stance yaw servo's gains: steer_yaw_* while the command's frame

@@ -354,6 +354,28 @@ TEST(QuadrupedController, TrackingAlsoHoldsThePitchTorqueWithinItsOwnLimit) {
   }
 }
 
+TEST(QuadrupedController, TrackingPlacesTheFeetWithItsOwnSpeedGain) {
+  // controller.track_k6: in tracking mode foot placement's speed gain (eq.
+  // 5.9); thesis mode keeps k6. A flying trot 0.5 m/s faster than told:
+  // doubling the gain moves the foot by k6 (v - v_ref) more, v_ref being the
+  // command (0) plus the integral's first step (ki dt (0 - v), 2 mm/s).
+  const Gait& trot = gait_named("trot");
+  auto placement = [&](bool tracking, const std::string& track_k6) {
+    const RobotSpec spec = test::shipped_robot(
+        "quadruped3d.toml", {{"controller.track", tracking ? "true" : "false"}, {"controller.track_k6", track_k6}},
+        "trot");
+    Estimate fast = airborne(spec, trot);
+    fast.velocity.x() = 0.5;
+    QuadrupedController controller(spec, MotionCommand{}, trot);
+    return controller.update(fast).trace.foot_placement.x();
+  };
+  const double k6 = test::shipped_robot("quadruped3d.toml", {}, "trot").controller.k6;
+  ASSERT_EQ(k6, 0.07);
+  EXPECT_EQ(placement(false, "0.07"), placement(false, "0.5")) << "thesis mode ignores track_k6";
+  EXPECT_NEAR(placement(true, "0.14") - placement(true, "0.07"), 0.07 * 0.5, 1e-3);
+  EXPECT_NEAR(placement(true, "0.07"), placement(false, "0.07"), 1e-3) << "the same gain: only v_ref differs";
+}
+
 // Gait switches (issue 13): asked for at any time, made at the next liftoff.
 struct Switching {
   RobotSpec spec = test::shipped_robot("quadruped3d.toml");
@@ -767,6 +789,37 @@ TEST(GaitSwitch, RefusesAGaitTheRobotCannotSwitchTo) {
     EXPECT_NE(std::string(e.what()).find("gait \"pace\""), std::string::npos) << e.what();
   }
   EXPECT_NO_THROW(controller.request_gait("bound"));
+}
+
+TEST(GaitSwitch, TheTrotAfterABoundDampsItsPitchingWithoutTheTrackingLimit) {
+  // The 2D trot's tracking limit on its stance torque about y (200 N m, its
+  // gait section) would cap the stiffer pitch servo that damps the bound's
+  // pitching (k3_pitch_after_bound): capped, the trot's pairs took up to
+  // 3.5 s to hold (README, Driving). A standing pair pitched 0.5 rad at rest.
+  const RobotSpec spec = test::shipped_robot("quadruped2d.toml", {{"controller.track", "true"}}, "trot");
+  ASSERT_EQ(spec.controller.track_pitch_torque_limit, 200);
+  const Gait& trot = gait_named("trot");
+  const Gait& bound = gait_named("bound");
+  auto pitch_torque = [&](QuadrupedController& controller) {
+    Estimate pitched = airborne(spec, trot);
+    land(pitched, trot, 0);
+    pitched.angles.pitch = 0.5;
+    const ControllerOutput out = controller.update(pitched);
+    EXPECT_EQ(out.trace.leg_state, 2);
+    return std::abs(out.command.legs[trot.groups[0][0]].hip_torque[kAxisY]);
+  };
+  QuadrupedController trotting(spec, MotionCommand{}, trot);
+  EXPECT_NEAR(pitch_torque(trotting), 200, 1e-9);
+  // Out of the bound: asked in flight, made at the bound's next liftoff.
+  QuadrupedController switched(spec, MotionCommand{}, bound);
+  Estimate e = airborne(spec, bound);
+  switched.request_gait("trot");
+  land(e, bound, 0);
+  switched.update(e);
+  e = airborne(spec, bound);
+  ASSERT_TRUE(switched.regroup(e));
+  switched.update(airborne(spec, trot));
+  EXPECT_NEAR(pitch_torque(switched), spec.controller.k3_pitch_after_bound * 0.5, 1e-6);
 }
 
 }  // namespace
