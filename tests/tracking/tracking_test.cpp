@@ -67,7 +67,7 @@ INSTANTIATE_TEST_SUITE_P(
                     Robot{"trot3d", "quadruped3d.toml", "trot", {0, 0.3, 0.6, -0.6, 1.0, 1.5}},
                     Robot{"pace3d", "quadruped3d.toml", "pace", {0, 0.3, 0.6, -0.6, 1.0, 1.5}},
                     Robot{"bound3d", "quadruped3d.toml", "bound", {0, 0.3, 0.6, -0.6, 1.0, 1.1}},
-                    Robot{"trot2d", "quadruped2d.toml", "trot", {0, 0.3, 0.6, -0.6, 1.0, 1.5, 1.9}},
+                    Robot{"trot2d", "quadruped2d.toml", "trot", {0, 0.3, 0.6, -0.6, 1.0, 1.5, 2.0}},
                     Robot{"bound2d", "quadruped2d.toml", "bound", {0, 0.3, 0.6, -0.6, 1.0}}),
     [](const testing::TestParamInfo<Robot>& info) { return info.param.name; });
 
