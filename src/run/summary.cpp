@@ -24,6 +24,11 @@ const SummaryValue* Summary::find(const std::string& key) const {
   return nullptr;
 }
 
+std::string Summary::text(const std::string& key) const {
+  const SummaryValue* v = find(key);
+  return v && std::holds_alternative<std::string>(*v) ? std::get<std::string>(*v) : std::string();
+}
+
 double Summary::number(const std::string& key) const {
   const SummaryValue* v = find(key);
   if (!v) return std::numeric_limits<double>::quiet_NaN();
@@ -121,10 +126,7 @@ std::string summary_text(const Summary& s) {
     double v = s.number(key);
     return std::isfinite(v) ? fixed_decimal(v, decimals) : std::string("n/a");
   };
-  auto text = [&](const char* key) {
-    const SummaryValue* v = s.find(key);
-    return v && std::holds_alternative<std::string>(*v) ? std::get<std::string>(*v) : std::string();
-  };
+  auto text = [&](const char* key) { return s.text(key); };
   std::ostringstream out;
   out << text("robot") << " (" << num("dim", 0) << "D";
   if (!text("gait").empty()) out << ", " << text("gait");

@@ -8,7 +8,6 @@
 #include <cstdio>
 #include <memory>
 #include <string>
-#include <variant>
 
 #include "ensemble.hpp"
 #include "hopsim/run/run.hpp"
@@ -37,9 +36,7 @@ Figures run_biped(const std::string& terrain_file, double speed, bool plan) {
   Figures figures{ensemble.falls, 0};
   for (const Summary& s : ensemble.summaries) {
     // A foot that drops into a gap ends the run before it touches down there.
-    const SummaryValue* reason = s.find("fall_reason");
-    const bool dropped_in = reason && std::holds_alternative<std::string>(*reason) &&
-                            std::get<std::string>(*reason).rfind("a foot fell into a gap", 0) == 0;
+    const bool dropped_in = s.text("fall_reason").rfind("a foot fell into a gap", 0) == 0;
     if (s.number("touchdowns_in_gaps") > 0 || dropped_in) ++figures.runs_in_gaps;
   }
   std::printf("biped %g m/s on %s %s: falls %d/%d, runs with a foot in a gap %d\n", speed, terrain_file.c_str(),

@@ -21,6 +21,7 @@ struct Summary {
   void set(const std::string& key, SummaryValue value);
   const SummaryValue* find(const std::string& key) const;
   double number(const std::string& key) const;  // NaN when null or absent
+  std::string text(const std::string& key) const;  // "" when not a string or absent
 };
 
 struct RunReport {

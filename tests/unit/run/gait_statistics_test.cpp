@@ -6,18 +6,12 @@
 
 #include <cmath>
 #include <string>
-#include <variant>
 
 #include "hopsim/run/run.hpp"
 #include "test_support.hpp"
 
 namespace hopsim {
 namespace {
-
-std::string text(const Summary& s, const std::string& key) {
-  const SummaryValue* value = s.find(key);
-  return value && std::holds_alternative<std::string>(*value) ? std::get<std::string>(*value) : "";
-}
 
 TEST(GaitStatistics, OnlyRobotsWithGaitsGetTheFields) {
   RunRequest request;
@@ -27,7 +21,7 @@ TEST(GaitStatistics, OnlyRobotsWithGaitsGetTheFields) {
   request.gait = "trot";
   const Summary trot = run_simulation(test::shipped_robot("quadruped3d.toml"), request).summary;
   EXPECT_EQ(trot.number("gait_transitions"), 0);
-  EXPECT_EQ(text(trot, "gait_end"), "trot");
+  EXPECT_EQ(trot.text("gait_end"), "trot");
   EXPECT_TRUE(std::isnan(trot.number("gait_established_max_s"))) << "no switch, no time";
   EXPECT_EQ(trot.find("gait_transition_1"), nullptr);
 }
@@ -45,8 +39,8 @@ TEST(GaitStatistics, ASwitchIsTimedAtItsLiftoffAndItsPairsHoldFromTheFirstStance
   const Summary s = run_simulation(test::shipped_robot("quadruped3d.toml"), request).summary;
   ASSERT_EQ(s.number("fell"), 0);
   EXPECT_EQ(s.number("gait_transitions"), 1);
-  EXPECT_EQ(text(s, "gait_end"), "pace");
-  EXPECT_EQ(text(s, "gait_transition_1"), "trot>pace");
+  EXPECT_EQ(s.text("gait_end"), "pace");
+  EXPECT_EQ(s.text("gait_transition_1"), "trot>pace");
   // Asked at 4 s, made at the next liftoff: within one hop (0.34 s).
   EXPECT_GE(s.number("gait_transition_1_at_s"), 4);
   EXPECT_LT(s.number("gait_transition_1_at_s"), 4 + 0.344);

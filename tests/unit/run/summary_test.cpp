@@ -32,6 +32,15 @@ TEST(Summary, SetReplacesAndKeepsTheOrder) {
   EXPECT_EQ(s.find("missing"), nullptr);
 }
 
+TEST(Summary, TextIsAStringValueOrNothing) {
+  Summary s;
+  s.set("reason", std::string("fell"));
+  s.set("count", 3L);
+  EXPECT_EQ(s.text("reason"), "fell");
+  EXPECT_EQ(s.text("count"), "") << "a number is no text";
+  EXPECT_EQ(s.text("missing"), "");
+}
+
 TEST(Summary, JsonIsOneObjectInTableOrder) {
   Summary s;
   s.set("robot", std::string("monopod"));

@@ -5,7 +5,6 @@
 
 #include <memory>
 #include <string>
-#include <variant>
 
 #include "hopsim/core/errors.hpp"
 #include "hopsim/run/run.hpp"
@@ -63,11 +62,6 @@ TEST(TerrainRun, HeightsAreAboveTheGroundUnderTheRobot) {
   EXPECT_NEAR(trot.number("apex_median_m"), run_on(quadruped, nullptr, 20, "trot").number("apex_median_m"), 0.01);
 }
 
-std::string fall_reason(const Summary& s) {
-  const SummaryValue* value = s.find("fall_reason");
-  return value && std::holds_alternative<std::string>(*value) ? std::get<std::string>(*value) : "";
-}
-
 constexpr const char* kFootInGap = "a foot fell into a gap (its whole cap below the ground's rim)";
 
 TEST(TerrainRun, AFootInAGapEndsTheRun) {
@@ -75,7 +69,7 @@ TEST(TerrainRun, AFootInAGapEndsTheRun) {
   // near 4.8 s and its foot drops in.
   const Summary run = run_on(shipped_robot("monopod2d.toml"), terrain_of("[[gap]]\nfrom_x_m = 3\nto_x_m = 3.3\n", 2), 20);
   EXPECT_TRUE(run.number("fell"));
-  EXPECT_EQ(fall_reason(run), kFootInGap);
+  EXPECT_EQ(run.text("fall_reason"), kFootInGap);
   EXPECT_LT(run.number("fall_time_s"), 6);
   EXPECT_NEAR(run.number("x_end_m"), 3.1, 0.3);
 }
@@ -96,7 +90,7 @@ TEST(TerrainRun, AFootThatDropsIntoAGapFallsBeforeTheWallThrowsItOut) {
   const Summary run =
       run_simulation(shipped_robot("biped.toml", {{"controller.track", "true"}}), request).summary;
   EXPECT_TRUE(run.number("fell"));
-  EXPECT_EQ(fall_reason(run), kFootInGap);
+  EXPECT_EQ(run.text("fall_reason"), kFootInGap);
   EXPECT_LT(run.number("fall_time_s"), 4.75);
   EXPECT_NEAR(run.number("x_end_m"), 4.1, 0.2) << "over the gap from 4.0 to 4.3 m";
 }
