@@ -35,8 +35,7 @@ struct Result {
 class ProgramCli : public testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::path(testing::TempDir()) / ("hopsim_cli_" + std::to_string(::getpid()) + "_" +
-                                           testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = test::scratch_directory("hopsim_cli");
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }

@@ -44,8 +44,7 @@ inline void write_text(const fs::path& path, const std::string& text) {
 class StudyDirectory : public testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::path(testing::TempDir()) / ("hopsim_study_" + std::to_string(::getpid()) + "_" +
-                                           testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = test::scratch_directory("hopsim_study");
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "hopsim/core/errors.hpp"
+#include "test_support.hpp"
 
 namespace hopsim {
 namespace {
@@ -18,8 +19,7 @@ namespace fs = std::filesystem;
 class AtomicFile : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("hopsim_atomic_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = test::scratch_directory("hopsim_atomic");
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "hopsim/core/errors.hpp"
+#include "test_support.hpp"
 
 namespace hopsim {
 namespace {
@@ -24,12 +25,7 @@ namespace fs = std::filesystem;
 class PngImage : public ::testing::TestWithParam<PngCompression> {
  protected:
   void SetUp() override {
-    const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = std::string(test->test_suite_name()) + "_" + test->name();
-    for (char& c : name) {
-      if (c == '/') c = '_';
-    }
-    dir_ = fs::temp_directory_path() / ("hopsim_png_image_" + std::to_string(getpid()) + "_" + name);
+    dir_ = test::scratch_directory("hopsim_png_image");
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -139,8 +135,15 @@ TEST_P(PngImage, FullDiskLeavesNothingBehind) {
   // disk: writes fail with EFBIG partway through, as with /dev/full.
   GTEST_FLAG_SET(death_test_style, "threadsafe");
   const std::string file = path("frame.png");
-  EXPECT_EXIT(std::_Exit(write_png_into_a_full_disk(file, GetParam())), ::testing::ExitedWithCode(0), "");
-  EXPECT_EQ(entries(), 0u);
+  // The child runs the fixture again (its own directory, which it checks and
+  // then removes, since it ends without TearDown).
+  EXPECT_EXIT(
+      {
+        const int code = write_png_into_a_full_disk(file, GetParam());
+        fs::remove_all(dir_);
+        std::_Exit(code);
+      },
+      ::testing::ExitedWithCode(0), "");
 }
 
 TEST_P(PngImage, AMismatchedSizeIsRejectedBeforeAnythingIsWritten) {
