@@ -30,12 +30,16 @@ ControllerOutput BipedController::update(const Estimate& e) {
   const double v = e.velocity[0], v_des = targets.placement[0];
   LegCommand& out = output.command.legs[active];
   if (legs_.active_in_stance()) {
-    if (footholds_) footholds_->stance(e, a);
+    double push = 0;
+    if (footholds_) {
+      footholds_->stance(e, a);
+      push = footholds_->stance_push(e, a, {r.ground_time / 2, r.ground_time, targets.desired.x(), v_des});
+    }
     // Medium limit: the stance leg cannot shorten enough for the retracted
     // resting foot to reach the ground.
     out.slider_lower_stop = slider.middle_stop;
     out.slider_force = active_stance_slider_force(a.slider_position, a.slider_velocity, gains.ks,
-                                                  slider.upper_stop, gains.extension_force + liftoff_servo_.added_push());
+                                                  slider.upper_stop, gains.extension_force + liftoff_servo_.added_push() + push);
     trace.legs[active].hip_angle_desired[kAxisY] = a.hip_angle[kAxisY];
     out.hip_torque[kAxisY] =
         stance_attitude_torque(e.angles.pitch, e.angle_rates[1], v, gains.k3, gains.k4, gains.k5);

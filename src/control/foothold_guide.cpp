@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "hopsim/control/raibert_laws.hpp"
@@ -20,6 +21,14 @@ FootholdGuide::FootholdGuide(FootholdMap map, const RobotSpec& spec) : map_(std:
 
 namespace {
 constexpr double kBiasGain = 0.3;  // of each touchdown's error: the bias settles within a few hops
+
+// The stance push's choice (biped at 1.5 m/s over 0.3 m gaps, 100 runs
+// planned: 4 fell with these, 9 and 13 with a comfort of 3 and 5 cm, 35 with
+// no push). A foothold within kPushComfort of a forbidden span costs 5 per m
+// short; each N of push costs kPushCostPerNewton: 1 cm of room is worth 250 N.
+constexpr double kPushComfort = 0.04;        // m
+constexpr double kPushCostPerNewton = 2e-4;  // per N
+constexpr double kPushStep = 25;             // N between the pushes tried
 
 // The leg's world angle from the vertical, signed as the foot's offset along
 // x: -(hip + pitch), measured on the model to a millimetre at every touchdown.
@@ -53,6 +62,16 @@ PlanarMass planar_mass(const Estimate& e, const RobotSpec& spec) {
 }
 
 void FootholdGuide::stance(const Estimate& e, const LegEstimate& leg) {
+  if (!in_stance_) {
+    in_stance_ = true;
+    const double landed = e.position.x() + spec_.foot_reach(leg.slider_position) *
+                                               std::sin(leg_world_angle(leg.hip_angle[kAxisY], e.angles.pitch));
+    if (push_predicted_) push_bias_ += kBiasGain * (landed - *push_predicted_ - push_bias_);
+    push_predicted_.reset();
+    push_.reset();
+    stance_start_ = e.time;
+    stance_ground_ = map_.height(landed);
+  }
   if (planned_) {
     touchdown_pitch_ = e.angles.pitch;
     const double landed = e.position.x() + spec_.foot_reach(leg.slider_position) * std::sin(leg_world_angle(leg.hip_angle[kAxisY], e.angles.pitch));
@@ -63,7 +82,54 @@ void FootholdGuide::stance(const Estimate& e, const LegEstimate& leg) {
   liftoff_time_.reset();
 }
 
+double FootholdGuide::stance_push(const Estimate& e, const LegEstimate& standing,
+                                  const PlacementInputs& next_placement) {
+  const ControllerSpec& gains = spec_.controller;
+  if (push_) return *push_;
+  if (gains.foothold_push_down + gains.foothold_push_up <= 0) return 0;
+  if (standing.slider_velocity < 0 || !plain_liftoff_speed_) return 0;
+  // The leg starts to extend: the thrust lasts about as long as the
+  // compression did, and the centre of mass leaves from about the height it
+  // landed at (each error is learnt below, as the flight's are).
+  const PlanarMass now = planar_mass(e, spec_);
+  const double g = -spec_.world.gravity;
+  const double liftoff_x = now.x + now.vx * (e.time - stance_start_);
+  const double foot_from_liftoff =
+      foot_placement(next_placement.placement_time, now.vx, next_placement.placement_velocity, gains.k6) + push_bias_;
+  const auto next_foothold = [&](double push) {
+    const double liftoff_speed = *plain_liftoff_speed_ + gains.foothold_push_speed_gain * push;
+    // When the foot lands depends on the ground's height there: thrice round.
+    double foot_x = liftoff_x + now.vx * 2 * liftoff_speed / g + foot_from_liftoff;
+    for (int i = 0; i < 3; ++i)
+      foot_x = liftoff_x + now.vx * time_to_fall(stance_ground_ - map_.height(foot_x), liftoff_speed, g) +
+               foot_from_liftoff;
+    return foot_x;
+  };
+  double best_cost = std::numeric_limits<double>::infinity(), best_x = 0;
+  push_ = 0.0;
+  for (double push = -gains.foothold_push_down; push <= gains.foothold_push_up + 1e-9; push += kPushStep) {
+    const double x = next_foothold(push);
+    const double clearance = map_.clearance(x);
+    const double cost = (clearance <= 0 ? 1e6 : 0) + 5 * std::max(0.0, kPushComfort - clearance) +
+                        kPushCostPerNewton * std::abs(push);
+    if (cost < best_cost) {
+      best_cost = cost;
+      push_ = push;
+      best_x = x;
+    }
+  }
+  push_predicted_ = best_x - push_bias_;
+  return *push_;
+}
+
 double FootholdGuide::flight_offset(const Estimate& e, const PlacementInputs& inputs, int landing_leg) {
+  if (in_stance_) {
+    // Liftoff: what the stance's push left of its liftoff speed is the plain one.
+    in_stance_ = false;
+    const double plain = planar_mass(e, spec_).vz - spec_.controller.foothold_push_speed_gain * push_.value_or(0);
+    plain_liftoff_speed_ =
+        plain_liftoff_speed_ ? *plain_liftoff_speed_ + kBiasGain * (plain - *plain_liftoff_speed_) : plain;
+  }
   if (!liftoff_time_) liftoff_time_ = e.time;
   if (planned_) return offset_;
   // Planned at the top of the flight, where the leg has left the ground's

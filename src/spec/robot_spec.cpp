@@ -25,6 +25,7 @@ constexpr KeyGroups kAll = static_cast<KeyGroups>(KeyGroup::Common);
 constexpr KeyGroups kMonopod = static_cast<KeyGroups>(KeyGroup::Monopod);
 constexpr KeyGroups kAlternatingLegs = static_cast<KeyGroups>(KeyGroup::AlternatingLegs);
 constexpr KeyGroups kVirtualLegs = static_cast<KeyGroups>(KeyGroup::VirtualLegs);
+constexpr KeyGroups kStancePush = static_cast<KeyGroups>(KeyGroup::StancePush);
 constexpr KeyGroups kAnyGroup = ~0u;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -228,6 +229,15 @@ const std::vector<RobotKey>& robot_schema() {
       {{"controller.foothold_speed_offset", Number, "m/s",
         "--plan-footholds: most the planner changes one hop's speed by", non_negative(), closed(0, 10)},
        kAll, HOPSIM_FIELD(double, controller.foothold_speed_offset)},
+      {{"controller.foothold_push_down", Number, "N",
+        "--plan-footholds: most the stance push is lessened by to shorten the next flight", non_negative(), kForce},
+       kStancePush, HOPSIM_FIELD(double, controller.foothold_push_down)},
+      {{"controller.foothold_push_up", Number, "N",
+        "--plan-footholds: most the stance push is raised by to lengthen the next flight", non_negative(), kForce},
+       kStancePush, HOPSIM_FIELD(double, controller.foothold_push_up)},
+      {{"controller.foothold_push_speed_gain", Number, "m/s per N",
+        "--plan-footholds: the liftoff's vertical speed gained per N of added stance push", positive(), closed(1e-6, 1)},
+       kStancePush, HOPSIM_FIELD(double, controller.foothold_push_speed_gain)},
       {{"controller.adapt_to_ground", Boolean, "",
         "blind adaptation to uneven ground: the liftoff speed servo and (quadruped) the gait's level_to_footholds act (--adapt-to-ground)"},
        kAlternatingLegs, HOPSIM_FIELD(bool, controller.adapt_to_ground)},

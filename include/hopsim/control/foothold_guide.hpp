@@ -2,7 +2,9 @@
 // flight it predicts where the landing leg's foot comes down and asks the
 // foothold planner for the speed offset of this hop; the offset holds until
 // the foot lands. The monopod and the biped controllers add it to the velocity their
-// flight placement aims at.
+// flight placement aims at. The biped's stances also push harder or softer
+// (a longer or shorter flight: the hop height of Hodgins and Raibert's three
+// means) so that the next foot lands clear.
 #pragma once
 
 #include <optional>
@@ -55,6 +57,15 @@ class FootholdGuide {
   // afresh. At the first, where the foot came down teaches the guide its
   // prediction's bias (the body's own motion in flight as the leg swings).
   void stance(const Estimate& e, const LegEstimate& leg);
+  // Each step of a stance: the push (N) to add to its thrust, so that the
+  // foot landing after its flight (the landing leg's, placed from
+  // `next_placement`) comes down clear. 0 while the leg shortens; chosen as it
+  // starts to extend, then held to liftoff. 0 when the file allows none.
+  double stance_push(const Estimate& e, const LegEstimate& standing, const PlacementInputs& next_placement);
+  // m, where this stance's push puts the next foot (bias included); none before it is chosen.
+  std::optional<double> pushed_foothold() const {
+    return push_predicted_ ? std::optional<double>(*push_predicted_ + push_bias_) : std::nullopt;
+  }
   // m, where this flight's plan puts its foot (its prediction, biases included).
   double planned_foothold() const { return planned_foothold_; }
 
@@ -76,6 +87,18 @@ class FootholdGuide {
   double landing_bias_ = 0;
   std::optional<double> step_predicted_, next_step_predicted_;
   double step_bias_ = 0;
+  // The stance push: this stance's (N) once chosen; the stance's touchdown
+  // time, the centre of mass's height then and the ground's under the foot.
+  bool in_stance_ = false;
+  std::optional<double> push_;
+  double stance_start_ = 0, stance_ground_ = 0;
+  // m/s, the liftoff's vertical speed with no push (learnt from each
+  // liftoff less its push's share); none before the first.
+  std::optional<double> plain_liftoff_speed_;
+  // Where the push's choice put the next foot (without its bias), and how
+  // far the feet have landed from such predictions on average (m).
+  std::optional<double> push_predicted_;
+  double push_bias_ = 0;
 };
 
 }  // namespace hopsim

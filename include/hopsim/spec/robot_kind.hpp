@@ -23,6 +23,7 @@ enum class KeyGroup : unsigned {
   AlternatingLegs = 1u << 2,  // legs that take turns standing: slider.middle_stop, extension and retraction forces
   VirtualLegs = 1u << 3,      // the quadruped's virtual-leg laws: flight force cap, roll speed gain, yaw servo,
                               // pitch torque limit
+  StancePush = 1u << 4,       // planned footholds that change the stance push (the biped)
 };
 using KeyGroups = unsigned;  // a set of KeyGroup bits
 constexpr KeyGroups operator|(KeyGroup a, KeyGroup b) { return static_cast<unsigned>(a) | static_cast<unsigned>(b); }

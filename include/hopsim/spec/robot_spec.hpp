@@ -99,6 +99,11 @@ struct ControllerSpec {
   // Terrain-aware placement (--plan-footholds; control/foothold_planner.hpp).
   double foothold_margin = 0;        // m, a foot lands at least this far from a gap or a step's edge
   double foothold_speed_offset = 0;  // m/s, most the planner changes one hop's speed by
+  // Biped: the stance push that lengthens or shortens the next flight (hop
+  // height) to land the next foot clear (control/foothold_guide.hpp); 0 and 0: none.
+  double foothold_push_down = 0;         // N, most the push is lessened by
+  double foothold_push_up = 0;           // N, most it is raised by
+  double foothold_push_speed_gain = 0;   // m/s of liftoff speed per N of push
   // Blind adaptation to uneven ground (biped, quadruped; control/ground_adaptation.hpp; off in the thesis).
   bool adapt_to_ground = false;     // on: --adapt-to-ground; the keys below (per gait) say what it does
   bool level_to_footholds = false;  // quadruped: the stance servo holds the body parallel to the last footholds' plane

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 
 #include "test_support.hpp"
 
@@ -82,6 +83,67 @@ TEST(FootholdGuide, ItPlansOnceAFlightAtItsTopAndHoldsTheOffset) {
   later.time = 0.1;
   later.position.x() += 0.05;
   EXPECT_EQ(guide.flight_offset(later, inputs, 0), offset) << "held to the touchdown";
+}
+
+
+// The biped standing on leg 1 at 1.5 m/s, its leg shortening (before the
+// thrust) or extending, `t` s after its touchdown at 0.
+Estimate standing_biped(double t, double slider_velocity) {
+  Estimate e;
+  e.leg_count = 2;
+  e.time = t;
+  e.position = {1.0 + 1.5 * t, 0, 0.7};
+  e.velocity = {1.5, 0, 0};
+  e.legs[0].slider_position = 0.05;
+  e.legs[0].slider_velocity = slider_velocity;
+  return e;
+}
+
+// A guide that has seen one liftoff (at 1.24 m/s up, no push) and stands
+// again, its leg now extending: the push it chooses on `map`.
+struct PushChoice {
+  double push = 0;
+  std::optional<double> foothold;
+};
+PushChoice push_on(const FootholdMap& map, const RobotSpec& spec) {
+  FootholdGuide guide(map, spec);
+  const PlacementInputs next{0.06, 0.12, 1.5, 1.5};
+  const auto stand = [&](double t, double slider_velocity) {
+    const Estimate e = standing_biped(t, slider_velocity);
+    guide.stance(e, e.legs[0]);
+    return guide.stance_push(e, e.legs[0], next);
+  };
+  EXPECT_EQ(stand(0, -0.2), 0) << "no liftoff seen yet";
+  Estimate liftoff = standing_biped(0.1, 0.1);
+  liftoff.velocity.z() = 1.24;
+  guide.flight_offset(liftoff, next, 1);
+  EXPECT_EQ(stand(0, -0.2), 0) << "the leg still shortens";
+  EXPECT_FALSE(guide.pushed_foothold());
+  const double push = stand(0.04, 0.1);
+  EXPECT_EQ(stand(0.05, 0.3), push) << "held to liftoff";
+  return {push, guide.pushed_foothold()};
+}
+
+TEST(FootholdGuide, TheBipedsStancePushLandsTheNextFootClear) {
+  const RobotSpec spec = test::shipped_robot("biped.toml");
+  const PushChoice free = push_on(one_span(50, 51), spec);
+  EXPECT_EQ(free.push, 0) << "nothing at risk";
+  ASSERT_TRUE(free.foothold);
+  const double plain = *free.foothold;
+  EXPECT_GT(plain, 1.06 + 0.3) << "a flight of about 0.25 s on at 1.5 m/s";
+  // A span over the plain foothold, longer behind it: a longer flight
+  // (more push) clears it; a span longer ahead: a shorter one.
+  const PushChoice longer = push_on(one_span(plain - 0.1, plain + 0.01), spec);
+  EXPECT_GT(longer.push, 0);
+  EXPECT_GE(*longer.foothold, plain + 0.01 + 0.04) << "past the span by the comfort";
+  const PushChoice shorter = push_on(one_span(plain - 0.01, plain + 0.1), spec);
+  EXPECT_LT(shorter.push, 0);
+  EXPECT_LE(*shorter.foothold, plain - 0.01 - 0.04);
+  EXPECT_GE(shorter.push, -spec.controller.foothold_push_down);
+  // The file's limits bound it: none allowed, none pushed.
+  const RobotSpec none =
+      test::shipped_robot("biped.toml", {{"controller.foothold_push_down", "0"}, {"controller.foothold_push_up", "0"}});
+  EXPECT_EQ(push_on(one_span(plain - 0.1, plain + 0.01), none).push, 0);
 }
 
 }  // namespace

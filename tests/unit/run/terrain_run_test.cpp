@@ -78,7 +78,8 @@ TEST(TerrainRun, AFootInAGapEndsTheRun) {
 // gap and then met its far wall was thrown out with the robot at 20 m/s (the
 // biped planned at 1.5 m/s over gaps_30cm.toml, seed 10: its foot 0.3 m
 // down at 4.75 s, "left the sane envelope" at 6.2 s). The run now ends when
-// the foot drops in, before the wall.
+// the foot drops in, before the wall. (Planned with its speed alone: its
+// stance push, since, lands that run clear.)
 TEST(TerrainRun, AFootThatDropsIntoAGapFallsBeforeTheWallThrowsItOut) {
   RunRequest request;
   request.command = forward(1.5);
@@ -88,7 +89,10 @@ TEST(TerrainRun, AFootThatDropsIntoAGapFallsBeforeTheWallThrowsItOut) {
       load_terrain(std::string(HOPSIM_SOURCE_DIR) + "/robots/terrain/gaps_30cm.toml"), 2);
   request.plan_footholds = true;
   const Summary run =
-      run_simulation(shipped_robot("biped.toml", {{"controller.track", "true"}}), request).summary;
+      run_simulation(shipped_robot("biped.toml", {{"controller.track", "true"},
+                                                  {"controller.foothold_push_down", "0"},
+                                                  {"controller.foothold_push_up", "0"}}),
+                     request).summary;
   EXPECT_TRUE(run.number("fell"));
   EXPECT_EQ(run.text("fall_reason"), kFootInGap);
   EXPECT_LT(run.number("fall_time_s"), 4.75);
