@@ -524,8 +524,9 @@ int run_robot_program(const std::string& name, int argc, char** argv) {
                  "stands parallel to its last footholds (sets controller.adapt_to_ground; controller.liftoff_speed_gain "
                  "and each gait's level_to_footholds say which)");
   app.add_flag("--plan-footholds", o.plan_footholds,
-               "with --terrain: the robot is told the terrain and chooses its speed hop by hop so that its feet "
-               "land clear of gaps and step edges (controller.foothold_*; the 2D monopod and the biped)");
+               "with --terrain: the robot is told the terrain and chooses its speed (the biped also each stance's "
+               "push) hop by hop so that its feet land clear of gaps and step edges (controller.foothold_*; the 2D "
+               "monopod and the biped)");
   app.add_option("--set", o.sets, "override a robot-file key, KEY=VALUE (repeatable), e.g. controller.ks=2600")
       ->take_all();
   app.add_option("--csv", o.csv_path, "write per-step telemetry to this CSV file (columns: --list-columns)");
