@@ -92,14 +92,26 @@ TEST_P(Soak, HoldsForAnHourWithFlatCostAndMemory) {
   // Same work per step throughout: the cheapest minute of each ten-minute
   // window within a factor 1.5 either way (CPU time of this thread). The
   // windows' totals are measured within 10 % of each other, but another job
-  // on the shared machine once inflated a whole window's by 55 % (2D trot,
-  // 2.98 s against 1.92; alone 1.96 against 1.96); a cost that grew with the
-  // run would raise every minute of the late window.
-  EXPECT_LT(timer.late_cheapest_minute(), 1.5 * timer.early_cheapest_minute());
-  EXPECT_GT(timer.late_cheapest_minute(), timer.early_cheapest_minute() / 1.5);
+  // on the shared machine has inflated a whole window by half (2D trot, its
+  // early window's cheapest minute 0.30 s against 0.20 late; 2026-12-25,
+  // alone 0.17 against 0.17 the time before), so a window out of the band
+  // is measured again in a second hour and each window's cheaper minute
+  // counts: a cost that grew with the run raises the late window in both.
+  double early = timer.early_cheapest_minute(), late = timer.late_cheapest_minute();
+  const auto within_band = [&] { return late < 1.5 * early && late > early / 1.5; };
+  if (!within_band()) {
+    std::printf("%s %s: cheapest minutes %.4f early, %.4f late: measured again\n", GetParam().robot_file,
+                GetParam().gait, early, late);
+    WindowTimer again(3600);
+    run_for(3600, again);
+    early = std::min(early, again.early_cheapest_minute());
+    late = std::min(late, again.late_cheapest_minute());
+  }
+  EXPECT_LT(late, 1.5 * early);
+  EXPECT_GT(late, early / 1.5);
   std::printf("%s %s: minutes 1-11 %.3f s CPU (cheapest minute %.4f), last 10 %.3f s (%.4f); peak RSS %ld -> %ld KiB\n",
-              GetParam().robot_file, GetParam().gait, timer.early(), timer.early_cheapest_minute(), timer.late(),
-              timer.late_cheapest_minute(), rss_after_10_minutes, rss_after_hour);
+              GetParam().robot_file, GetParam().gait, timer.early(), early, timer.late(), late,
+              rss_after_10_minutes, rss_after_hour);
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryRobotAndGait, Soak,
