@@ -200,6 +200,8 @@ QuadrupedController::Frame QuadrupedController::frame(const Estimate& e, Control
   f.lone_foot_force = targets.tracking ? gains_.track_lone_foot_force : std::numeric_limits<double>::infinity();
   f.roll_rate_limit = targets.tracking ? gains_.track_roll_rate_limit_deg_s * std::numbers::pi / 180
                                        : std::numeric_limits<double>::infinity();
+  f.thrust_cutoff_speed =
+      targets.tracking ? gains_.track_thrust_cutoff_speed : std::numeric_limits<double>::infinity();
   return f;
 }
 
@@ -292,9 +294,11 @@ void QuadrupedController::stand(const Estimate& e, const Frame& f, const Virtual
   for (size_t i = 0; i < n; ++i) {
     const LegEstimate& in = e.legs[group.legs[i]];
     torque[i] = attitude;
-    slider_force[i] = active_stance_slider_force(in.slider_position, in.slider_velocity, gains.ks,
-                                                 spec_.slider.upper_stop,
-                                                 gains.extension_force + liftoff_servo_.added_push());
+    // Past the cut-off speed the body already flies high enough: more push
+    // would only lengthen the flight (and a bound's pitching with it).
+    const double push = e.velocity.z() > f.thrust_cutoff_speed ? 0.0 : gains.extension_force + liftoff_servo_.added_push();
+    slider_force[i] =
+        active_stance_slider_force(in.slider_position, in.slider_velocity, gains.ks, spec_.slider.upper_stop, push);
     // A foot down alone yields: pushing, it would vault the body over it.
     if (!all_down && in.raw_contact) slider_force[i] = std::min(slider_force[i], f.lone_foot_force);
     if (gait_.cancel_thrust_moment) {

@@ -96,6 +96,17 @@ TEST(BlindTerrain, BipedAdaptingToTheGround) { expect_blind({"biped.toml", "", 1
 TEST(BlindTerrain, Quadruped3DTrot) {
   expect_blind({"quadruped3d.toml", "trot", 1.0}, {2, 1, 16, 9, 2}, {0, 0, 3, 0, 0});
 }
+// A setting against another on one terrain: `runs` runs each, the first
+// falling at most `at_most` times, the second at least `at_least`.
+void expect_fewer_falls(const Robot& robot, const std::vector<Override>& setting,
+                        const std::vector<Override>& against, const std::string& terrain_file, int runs, int at_most,
+                        int at_least) {
+  Robot with = robot, without = robot;
+  with.overrides = setting;
+  without.overrides = against;
+  EXPECT_LE(run_blind(with, terrain_file, 1, runs).falls, at_most);
+  EXPECT_GE(run_blind(without, terrain_file, 1, runs).falls, at_least);
+}
 TEST(BlindTerrain, Quadruped3DPace) { expect_blind({"quadruped3d.toml", "pace", 1.0}, {10, 1, 20, 0, 10}); }
 // A side pair of the pace that lands one foot first on the step vaults over
 // that foot, whose slider the thesis's thrust holds at its upper stop, and
@@ -104,14 +115,22 @@ TEST(BlindTerrain, Quadruped3DPace) { expect_blind({"quadruped3d.toml", "pace", 
 // section). Measured on the 5 cm step up, 60 runs: 23 falls so, 42 with
 // the thrust (inf). Bands: the measured counts give or take a few runs.
 TEST(BlindTerrain, ThePaceTripsLessOnAStepWhenItsLoneFootYields) {
-  const Robot pace{"quadruped3d.toml", "pace", 1.0};
-  Robot pushing = pace;
-  pushing.overrides = {{"controller.track_lone_foot_force", "inf"}};
-  EXPECT_LE(run_blind(pace, "step_up_5cm.toml", 1, 60).falls, 28);
-  EXPECT_GE(run_blind(pushing, "step_up_5cm.toml", 1, 60).falls, 36);
+  expect_fewer_falls({"quadruped3d.toml", "pace", 1.0}, {}, {{"controller.track_lone_foot_force", "inf"}},
+                     "step_up_5cm.toml", 60, 28, 36);
 }
 TEST(BlindTerrain, Quadruped3DBound) {
   expect_blind({"quadruped3d.toml", "bound", 1.0}, {0, 0, 3, 0, 10}, {0, 0, 0, 0, 1});
+}
+// The bound's liftoffs scatter (2D, flat: 1.35 +- 0.12 m/s, up to 1.65), and
+// on rough ground a strong one flies long enough to pitch the body over
+// (seed 1 at 25.8 s: 1.76 m/s, -38 deg before the front pair lands). With
+// the stance's push stopped once the body rises at 1.3 m/s
+// (controller.track_thrust_cutoff_speed, an option) the 2D bound fell 3 of
+// 80 runs on 2 cm rough ground against 10. Bands: the measured counts give
+// or take a few runs.
+TEST(BlindTerrain, ThePlanarBoundFallsLessOnRoughGroundWithItsThrustCutOff) {
+  expect_fewer_falls({"quadruped2d.toml", "bound", 1.0}, {{"controller.track_thrust_cutoff_speed", "1.3"}}, {},
+                     "rough_2cm.toml", 80, 5, 7);
 }
 // The 2D trot with its tracking gains (robots/quadruped2d.toml's
 // [gait.trot.controller], which settle its step changes): before them it

@@ -83,6 +83,9 @@ class QuadrupedController final : public Controller {
     // The stance roll servo's rate term sees the roll rate within +-this:
     // track_roll_rate_limit_deg_s in tracking mode, inf otherwise.
     double roll_rate_limit = 0;  // rad/s
+    // The stance's extension force stops while the body rises faster than
+    // this: track_thrust_cutoff_speed in tracking mode, inf otherwise.
+    double thrust_cutoff_speed = 0;  // m/s
   };
   // Whether a switch into a gait of one group may happen at this liftoff.
   bool can_fly_into(const Estimate& e, const Gait& gait) const;

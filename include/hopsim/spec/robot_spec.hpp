@@ -67,6 +67,7 @@ struct ControllerSpec {
   double track_lone_foot_force = 0;     // N, quadruped, tracking mode: most a standing foot pushes while a partner is not down
   double track_roll_rate_limit_deg_s = 0;  // deg/s, quadruped 3D, tracking mode: the stance roll servo's rate term sees at most this
   double track_k6 = 0;  // s, quadruped, tracking mode: foot placement's speed gain in place of k6
+  double track_thrust_cutoff_speed = 0;  // m/s, quadruped, tracking mode: no extension force while the body rises faster
   // The pronk (quadruped, a gait of one group; control/pronk_laws.hpp).
   double pronk_stiffness = 0;   // N/m, each standing leg a spring about its full length
   double pronk_thrust = 0;      // N, extra push while a standing leg extends

@@ -225,6 +225,33 @@ TEST(QuadrupedController, ATrackingBoundsRollServoSeesTheRollRateWithinItsLimit)
   EXPECT_DOUBLE_EQ(roll_torque("true"), stance_attitude_torque(roll, limit, 0, gains.k3, gains.k4, gains.kx5));
 }
 
+TEST(QuadrupedController, ATrackingStanceStopsItsPushPastTheThrustCutOffSpeed) {
+  // controller.track_thrust_cutoff_speed (inf in the shipped files, an
+  // option): in tracking mode a standing leg's extension force stops while
+  // the body rises faster than the cut-off; below it, and in thesis mode,
+  // the thesis's thrust.
+  const Gait& bound = gait_named("bound");
+  const auto slider_force = [&](const char* track, double rising) {
+    const RobotSpec spec = test::shipped_robot(
+        "quadruped3d.toml", {{"controller.track", track}, {"controller.track_thrust_cutoff_speed", "1.3"}}, "bound");
+    const std::unique_ptr<Controller> controller = make_controller(spec, MotionCommand{}, "bound");
+    Estimate e = airborne(spec, bound);
+    land(e, bound, 0);
+    const int leg = bound.groups[0][0];
+    e.legs[leg].slider_position = spec.slider.middle_stop + 0.01;
+    e.legs[leg].slider_velocity = 0.2;  // extending
+    e.velocity.z() = rising;
+    return controller->update(e).command.legs[leg].slider_force;
+  };
+  const RobotSpec spec = test::shipped_robot("quadruped3d.toml", {}, "bound");
+  const ControllerSpec& gains = spec.controller;
+  const double spring = active_stance_slider_force(spec.slider.middle_stop + 0.01, 0.2, gains.ks,
+                                                   spec.slider.upper_stop, 0.0);
+  EXPECT_DOUBLE_EQ(slider_force("true", 1.2), spring + gains.extension_force);
+  EXPECT_DOUBLE_EQ(slider_force("true", 1.4), spring) << "past the cut-off: the spring alone";
+  EXPECT_DOUBLE_EQ(slider_force("false", 1.4), spring + gains.extension_force) << "thesis mode";
+}
+
 // Groups of one and three legs, the three standing, the body level and at
 // rest but yawed by 0.1 rad and turning at -0.2 rad/s.
 const Gait& three_and_one() {
