@@ -33,6 +33,11 @@ constexpr double kPushStep = 25;             // N between the pushes tried
 // The leg's world angle from the vertical, signed as the foot's offset along
 // x: -(hip + pitch), measured on the model to a millimetre at every touchdown.
 double leg_world_angle(double hip_angle, double pitch) { return -(hip_angle + pitch); }
+
+// m, where a standing leg's foot is along x.
+double foot_x(const Estimate& e, const LegEstimate& leg, const RobotSpec& spec) {
+  return e.position.x() + spec.foot_reach(leg.slider_position) * std::sin(leg_world_angle(leg.hip_angle[kAxisY], e.angles.pitch));
+}
 }  // namespace
 
 PartOffset leg_offset(const LegEstimate& leg, const Estimate& e, const RobotSpec& spec) {
@@ -64,8 +69,7 @@ PlanarMass planar_mass(const Estimate& e, const RobotSpec& spec) {
 void FootholdGuide::stance(const Estimate& e, const LegEstimate& leg) {
   if (!in_stance_) {
     in_stance_ = true;
-    const double landed = e.position.x() + spec_.foot_reach(leg.slider_position) *
-                                               std::sin(leg_world_angle(leg.hip_angle[kAxisY], e.angles.pitch));
+    const double landed = foot_x(e, leg, spec_);
     if (push_predicted_) push_bias_ += kBiasGain * (landed - *push_predicted_ - push_bias_);
     push_predicted_.reset();
     push_.reset();
@@ -74,7 +78,7 @@ void FootholdGuide::stance(const Estimate& e, const LegEstimate& leg) {
   }
   if (planned_) {
     touchdown_pitch_ = e.angles.pitch;
-    const double landed = e.position.x() + spec_.foot_reach(leg.slider_position) * std::sin(leg_world_angle(leg.hip_angle[kAxisY], e.angles.pitch));
+    const double landed = foot_x(e, leg, spec_);
     landing_bias_ += kBiasGain * (landed - landing_predicted_ - landing_bias_);
     if (step_predicted_) step_bias_ += kBiasGain * (landed - *step_predicted_ - step_bias_);
   }
