@@ -36,18 +36,23 @@ ControllerOutput BipedController::update(const Estimate& e) {
       push = footholds_->stance_push(e, a, {r.ground_time / 2, r.ground_time, targets.desired.x(), v_des});
     }
     // Medium limit: the stance leg cannot shorten enough for the retracted
-    // resting foot to reach the ground.
+    // resting foot to reach the ground. A late reach may land it shorter.
     out.slider_lower_stop = slider.middle_stop;
+    if (gains.flight_extension_fall_speed > 0) {
+      stance_stop_ = landed_stance_stop(stance_stop_, a.slider_position, slider.lower_stop, slider.middle_stop);
+      out.slider_lower_stop = *stance_stop_;
+    }
     out.slider_force = active_stance_slider_force(a.slider_position, a.slider_velocity, gains.ks,
                                                   slider.upper_stop, gains.extension_force + liftoff_servo_.added_push() + push);
     trace.legs[active].hip_angle_desired[kAxisY] = a.hip_angle[kAxisY];
     out.hip_torque[kAxisY] =
         stance_attitude_torque(e.angles.pitch, e.angle_rates[1], v, gains.k3, gains.k4, gains.k5);
   } else {
+    stance_stop_.reset();
     out.slider_lower_stop = slider.lower_stop;
     // Reach for the ground only on the way down; keep the foot up while rising.
-    out.slider_force = active_flight_slider_force(e.velocity[2], a.slider_position, gains.ks,
-                                                  slider.upper_stop, gains.retraction_force);
+    out.slider_force = active_flight_slider_force(e.velocity[2], a.slider_position, gains.ks, slider.upper_stop,
+                                                  gains.retraction_force, gains.flight_extension_fall_speed);
     // Eq. 2.1 with half the active foot's measured ground time (SPEC section 4).
     double placement_velocity = v_des;
     if (footholds_)

@@ -45,8 +45,14 @@ double monopod_thrust(Phase phase, double slider_position, double slider_velocit
 }
 
 double active_flight_slider_force(double body_vertical_velocity, double slider_position, double ks,
-                                  double max_position, double retraction_force) {
-  return body_vertical_velocity < 0 ? ks * (slider_position + max_position) : retraction_force;
+                                  double max_position, double retraction_force, double extension_fall_speed) {
+  return body_vertical_velocity < -extension_fall_speed ? ks * (slider_position + max_position) : retraction_force;
+}
+
+double landed_stance_stop(std::optional<double> held, double slider_position, double lower_stop,
+                          double middle_stop) {
+  const double landed = held.value_or(std::clamp(slider_position, lower_stop, middle_stop));
+  return std::max(landed, std::min(middle_stop, slider_position));
 }
 
 double landing_slider_length(double apex_above_touchdown, double clearance, double max_position,

@@ -30,7 +30,7 @@ std::string quadruped_gait_note() {
 }
 
 constexpr KeyGroups kMonopodKeys = KeyGroup::Common | KeyGroup::Monopod;
-constexpr KeyGroups kBipedKeys = KeyGroup::Common | KeyGroup::AlternatingLegs | KeyGroup::StancePush;
+constexpr KeyGroups kBipedKeys = KeyGroup::Common | KeyGroup::AlternatingLegs | KeyGroup::BipedLegs;
 constexpr KeyGroups kQuadrupedKeys = KeyGroup::Common | KeyGroup::AlternatingLegs | KeyGroup::VirtualLegs;
 
 }  // namespace

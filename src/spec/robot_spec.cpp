@@ -25,7 +25,7 @@ constexpr KeyGroups kAll = static_cast<KeyGroups>(KeyGroup::Common);
 constexpr KeyGroups kMonopod = static_cast<KeyGroups>(KeyGroup::Monopod);
 constexpr KeyGroups kAlternatingLegs = static_cast<KeyGroups>(KeyGroup::AlternatingLegs);
 constexpr KeyGroups kVirtualLegs = static_cast<KeyGroups>(KeyGroup::VirtualLegs);
-constexpr KeyGroups kStancePush = static_cast<KeyGroups>(KeyGroup::StancePush);
+constexpr KeyGroups kBipedLegs = static_cast<KeyGroups>(KeyGroup::BipedLegs);
 constexpr KeyGroups kAnyGroup = ~0u;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -122,6 +122,10 @@ const std::vector<RobotKey>& robot_schema() {
        kAlternatingLegs, HOPSIM_FIELD(double, controller.extension_force)},
       {{"controller.retraction_force", Number, "N", "slider force that lifts a leg (negative)", non_positive(), closed(-1e5, 0)},
        kAlternatingLegs, HOPSIM_FIELD(double, controller.retraction_force)},
+      {{"controller.flight_extension_fall_speed", Number, "m/s",
+        "a flying leg reaches for the ground once the body falls faster than this (0: the thesis's, from the apex)",
+        non_negative(), closed(0, 10)},
+       kBipedLegs, HOPSIM_FIELD(double, controller.flight_extension_fall_speed)},
       {{"controller.flight_force_limit", Number, "N", "cap on a flying leg's extension force", positive(), kForce},
        kVirtualLegs, HOPSIM_FIELD(double, controller.flight_force_limit)},
       {{"controller.kx5", Number, "N s", "3D stance speed term about x (eq. 5.15's k_x5)", non_negative(), kDamping},
@@ -235,13 +239,13 @@ const std::vector<RobotKey>& robot_schema() {
        kAll, HOPSIM_FIELD(double, controller.foothold_speed_offset)},
       {{"controller.foothold_push_down", Number, "N",
         "--plan-footholds: most the stance push is lessened by to shorten the next flight", non_negative(), kForce},
-       kStancePush, HOPSIM_FIELD(double, controller.foothold_push_down)},
+       kBipedLegs, HOPSIM_FIELD(double, controller.foothold_push_down)},
       {{"controller.foothold_push_up", Number, "N",
         "--plan-footholds: most the stance push is raised by to lengthen the next flight", non_negative(), kForce},
-       kStancePush, HOPSIM_FIELD(double, controller.foothold_push_up)},
+       kBipedLegs, HOPSIM_FIELD(double, controller.foothold_push_up)},
       {{"controller.foothold_push_speed_gain", Number, "m/s per N",
         "--plan-footholds: the liftoff's vertical speed gained per N of added stance push", positive(), closed(1e-6, 1)},
-       kStancePush, HOPSIM_FIELD(double, controller.foothold_push_speed_gain)},
+       kBipedLegs, HOPSIM_FIELD(double, controller.foothold_push_speed_gain)},
       {{"controller.adapt_to_ground", Boolean, "",
         "blind adaptation to uneven ground: the liftoff speed servo and (quadruped) the gait's level_to_footholds act (--adapt-to-ground)"},
        kAlternatingLegs, HOPSIM_FIELD(bool, controller.adapt_to_ground)},

@@ -107,6 +107,40 @@ void expect_fewer_falls(const Robot& robot, const std::vector<Override>& setting
   EXPECT_LE(run_blind(with, terrain_file, 1, runs).falls, at_most);
   EXPECT_GE(run_blind(without, terrain_file, 1, runs).falls, at_least);
 }
+// The biped's late reach (controller.flight_extension_fall_speed, an
+// option): its flying leg stays up until the body falls at 0.3 m/s. Reaching
+// from the apex on, the foot hangs about 9 cm above the ground it left, so a
+// 10 cm step met it at the apex: the body landed not falling and vaulted
+// over the stiff leg to its hip stop. On the five it falls nowhere (40 runs
+// each: 0, 0, 0, 0, 0); the rough ground's 2 falls go (README, Terrain).
+const std::vector<Override> kLateReach = {{"controller.flight_extension_fall_speed", "0.3"}};
+TEST(BlindTerrain, BipedWithALateReach) {
+  expect_blind({"biped.toml", "", 1.0, false, kLateReach}, {0, 0, 0, 0, 0});
+}
+// The 10 cm step (the 5 cm one twice), 40 runs: 0 falls with the late reach,
+// 9 without. Bands: 2 above 0; 4, about two standard deviations below 9.
+TEST(BlindTerrain, TheBipedsLateReachTakesATenCentimetreStep) {
+  Robot late = {"biped.toml", "", 1.0, false, kLateReach}, shipped = {"biped.toml", "", 1.0};
+  EXPECT_LE(run_blind(late, "step_up_5cm.toml", 2, 40).falls, 2);
+  EXPECT_GE(run_blind(shipped, "step_up_5cm.toml", 2, 40).falls, 4);
+}
+// Up the stairs of 10 cm risers, blind, 60 runs: with the late reach and the
+// sliders retracting 5 cm further (slider.lower_stop -0.05, 5 cm more than
+// the thesis's stroke) 11 fell; the late reach alone 32, the retraction alone
+// 24, as shipped 53. A swinging foot no longer trips on the riser ahead as
+// often, and a foot that meets the next tread while reaching stands where it
+// landed. Bands: about two standard deviations either side.
+TEST(BlindTerrain, TheBipedClimbsTheStairsWithALateReachAndALongerRetraction) {
+  std::vector<Override> both = kLateReach;
+  both.push_back({"slider.lower_stop", "-0.05"});
+  const auto falls = [](const std::vector<Override>& overrides) {
+    return run_blind({"biped.toml", "", 1.0, false, overrides}, "stairs_10cm.toml", 1, 60).falls;
+  };
+  EXPECT_LE(falls(both), 17);
+  EXPECT_GE(falls(kLateReach), 22);
+  EXPECT_GE(falls({{"slider.lower_stop", "-0.05"}}), 18);
+  EXPECT_GE(falls({}), 45);
+}
 TEST(BlindTerrain, Quadruped3DPace) { expect_blind({"quadruped3d.toml", "pace", 1.0}, {10, 1, 20, 0, 10}); }
 // A side pair of the pace that lands one foot first on the step vaults over
 // that foot, whose slider the thesis's thrust holds at its upper stop, and

@@ -30,6 +30,7 @@ class BipedController final : public Controller {
   SpeedLoop speed_loop_;
   LegStateMachine legs_;
   std::optional<FootholdGuide> footholds_;
+  std::optional<double> stance_stop_;  // the stance leg's held lower stop (landed_stance_stop); none in flight
   LiftoffSpeedServo liftoff_servo_;  // --adapt-to-ground: the push it adds to the stance leg's
 };
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 
 #include "hopsim/core/contact_phase.hpp"
 
@@ -48,9 +49,21 @@ double monopod_thrust(Phase phase, double slider_position, double slider_velocit
 
 // Biped/quadruped active leg (SPEC section 4). In flight: ks*(l_s + max)
 // holds the leg out while the body falls (v_z < 0); while it rises, the
-// retraction force keeps the foot up.
+// retraction force keeps the foot up. HopSim's option (the biped's
+// controller.flight_extension_fall_speed): the foot stays up until the body
+// falls faster than extension_fall_speed (0: the thesis's, from the apex on),
+// so that ground higher than the last is met by a falling body, not at the
+// apex (README, Terrain).
 double active_flight_slider_force(double body_vertical_velocity, double slider_position, double ks,
-                                  double max_position, double retraction_force);
+                                  double max_position, double retraction_force, double extension_fall_speed = 0);
+
+// The stance leg's lower stop with that option: a leg that lands before it
+// is fully out stands on the length it landed at (held, from the stance's
+// first step), which rises with the slider up to the middle stop. At the
+// middle stop at once, the joint's limit would throw the short leg out to it
+// and the body with it (1.0 m/s up after a 10 cm step, README, Terrain).
+double landed_stance_stop(std::optional<double> held, double slider_position, double lower_stop,
+                          double middle_stop);
 
 // HopSim's, for the hops a gait switch disturbs (README, Gait transitions):
 // a group that lands from a weak hop, the body's apex less than clearance

@@ -23,7 +23,8 @@ enum class KeyGroup : unsigned {
   AlternatingLegs = 1u << 2,  // legs that take turns standing: slider.middle_stop, extension and retraction forces
   VirtualLegs = 1u << 3,      // the quadruped's virtual-leg laws: flight force cap, roll speed gain, yaw servo,
                               // pitch torque limit
-  StancePush = 1u << 4,       // planned footholds that change the stance push (the biped)
+  BipedLegs = 1u << 4,        // the biped's own: planned footholds that change the stance push, the flight
+                              // leg's late reach (flight_extension_fall_speed)
 };
 using KeyGroups = unsigned;  // a set of KeyGroup bits
 constexpr KeyGroups operator|(KeyGroup a, KeyGroup b) { return static_cast<unsigned>(a) | static_cast<unsigned>(b); }

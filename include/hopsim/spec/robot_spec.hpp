@@ -51,6 +51,7 @@ struct ControllerSpec {
   double thrust_offset = 0;  // m, added to l_s in the extension thrust (SPEC 3)
   double extension_force = 0;  // N, biped/quadruped: extra push while extending
   double retraction_force = 0; // N, biped/quadruped: slider force that lifts a leg (negative)
+  double flight_extension_fall_speed = 0;  // m/s, biped: the flying leg reaches down once the body falls faster; 0: at the apex
   double flight_force_limit = 0;  // N, quadruped: cap on a flying leg's extension force
   double kx5 = 0;            // N s, quadruped 3D: stance speed term about x (eq. 5.15's k_x5)
   double roll_stiffness_scale = 1;  // quadruped 3D: stance roll stiffness (k3 about x) as a multiple of k3

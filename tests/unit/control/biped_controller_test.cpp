@@ -32,6 +32,33 @@ TEST(BipedController, TheTraceCarriesTheLegStateAndTheRestingLegsMirroredTarget)
   EXPECT_DOUBLE_EQ(out.command.legs[0].slider_lower_stop, spec.slider.middle_stop);
 }
 
+TEST(BipedController, ALateReachKeepsTheFootUpAndStandsAShortLegWhereItLanded) {
+  // controller.flight_extension_fall_speed (0 in the file: the thesis's reach from the apex).
+  const RobotSpec thesis_spec = test::shipped_robot("biped.toml");
+  const RobotSpec late_spec = test::shipped_robot("biped.toml", {{"controller.flight_extension_fall_speed", "0.3"}});
+  BipedController thesis(thesis_spec, MotionCommand{}), late(late_spec, MotionCommand{});
+  Estimate falling;  // both feet up, the body just past its apex
+  falling.leg_count = 2;
+  falling.velocity.z() = -0.2;
+  falling.legs[0].slider_position = falling.legs[1].slider_position = 0.0;
+  const ControllerSpec& g = thesis_spec.controller;
+  EXPECT_DOUBLE_EQ(thesis.update(falling).command.legs[0].slider_force, g.ks * late_spec.slider.upper_stop);
+  EXPECT_DOUBLE_EQ(late.update(falling).command.legs[0].slider_force, g.retraction_force);
+  falling.velocity.z() = -0.4;
+  EXPECT_DOUBLE_EQ(late.update(falling).command.legs[0].slider_force, g.ks * late_spec.slider.upper_stop);
+  // Leg 1 lands 3 cm short of its middle stop, still reaching.
+  Estimate landed;
+  landed.leg_count = 2;
+  landed.legs[0].phase = Phase::Ground;
+  landed.legs[0].slider_position = late_spec.slider.middle_stop - 0.03;
+  landed.legs[0].slider_velocity = 2.0;
+  EXPECT_DOUBLE_EQ(late.update(landed).command.legs[0].slider_lower_stop, late_spec.slider.middle_stop - 0.03);
+  EXPECT_DOUBLE_EQ(thesis.update(landed).command.legs[0].slider_lower_stop, thesis_spec.slider.middle_stop);
+  // Extended past the middle stop, it stands on the middle stop.
+  landed.legs[0].slider_position = late_spec.slider.upper_stop;
+  EXPECT_DOUBLE_EQ(late.update(landed).command.legs[0].slider_lower_stop, late_spec.slider.middle_stop);
+}
+
 TEST(BipedController, WithAdaptToGroundALowLiftoffMakesTheNextStancePushHarder) {
   // controller.adapt_to_ground (control/ground_adaptation.hpp): the liftoff speed servo.
   const RobotSpec thesis_spec = test::shipped_robot("biped.toml");

@@ -75,6 +75,31 @@ TEST(ActiveFlightSliderForce, RetractsWhileTheBodyRises) {
   EXPECT_DOUBLE_EQ(active_flight_slider_force(0.0, 0.07, ks, max_position, retraction), -100.0);
 }
 
+TEST(ActiveFlightSliderForce, WithAFallSpeedReachesOnlyOnceTheBodyFallsFaster) {
+  // The biped's late reach (controller.flight_extension_fall_speed): 0.3 m/s.
+  EXPECT_DOUBLE_EQ(active_flight_slider_force(-0.2, 0.07, ks, max_position, retraction, 0.3), -100.0);
+  EXPECT_DOUBLE_EQ(active_flight_slider_force(-0.3, 0.07, ks, max_position, retraction, 0.3), -100.0);
+  EXPECT_DOUBLE_EQ(active_flight_slider_force(-0.5, 0.07, ks, max_position, retraction, 0.3), 58.0);
+  EXPECT_DOUBLE_EQ(active_flight_slider_force(0.5, 0.07, ks, max_position, retraction, 0.3), -100.0);
+  // 0: the thesis's law, from the apex on.
+  EXPECT_DOUBLE_EQ(active_flight_slider_force(-0.01, 0.07, ks, max_position, retraction, 0.0), 58.0);
+}
+
+TEST(LandedStanceStop, AShortLandingStandsWhereItLandedAndRisesToTheMiddleStop) {
+  constexpr double lower = -0.05, middle = 0.05;
+  // Landed 3 cm short of the middle stop: it stands there, not thrown out to 0.05.
+  const double landed = landed_stance_stop(std::nullopt, 0.02, lower, middle);
+  EXPECT_DOUBLE_EQ(landed, 0.02);
+  // Compressed further, the stop holds; extending, it rises with the slider.
+  EXPECT_DOUBLE_EQ(landed_stance_stop(landed, 0.01, lower, middle), 0.02);
+  EXPECT_DOUBLE_EQ(landed_stance_stop(landed, 0.04, lower, middle), 0.04);
+  // Past the middle stop it is the middle stop, as the thesis's stance.
+  EXPECT_DOUBLE_EQ(landed_stance_stop(0.04, 0.07, lower, middle), middle);
+  EXPECT_DOUBLE_EQ(landed_stance_stop(std::nullopt, 0.075, lower, middle), middle);
+  // Never below the lower stop.
+  EXPECT_DOUBLE_EQ(landed_stance_stop(std::nullopt, -0.08, lower, middle), lower);
+}
+
 TEST(ActiveStanceSliderForce, AddsTheExtensionForceOnlyWhileExtending) {
   // Compressing: 400 * (0.06 + 0.075) = 54 N.
   EXPECT_DOUBLE_EQ(active_stance_slider_force(0.06, -0.2, ks, max_position, extension), 54.0);

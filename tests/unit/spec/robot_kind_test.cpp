@@ -17,7 +17,7 @@ namespace {
 // Kinds no program runs. A tripod: the biped's keys, three hips, 3D only; a
 // one-legged hopper with gaits.
 const std::vector<RobotKind> kTripod = {
-    {"tripod", {3}, 3, KeyGroup::Common | KeyGroup::AlternatingLegs | KeyGroup::StancePush, {}},
+    {"tripod", {3}, 3, KeyGroup::Common | KeyGroup::AlternatingLegs | KeyGroup::BipedLegs, {}},
     {"hopper", {2}, 1, KeyGroup::Common | KeyGroup::Monopod, {"in place", "forward"}},
 };
 
