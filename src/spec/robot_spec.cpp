@@ -123,7 +123,8 @@ const std::vector<RobotKey>& robot_schema() {
       {{"controller.retraction_force", Number, "N", "slider force that lifts a leg (negative)", non_positive(), closed(-1e5, 0)},
        kAlternatingLegs, HOPSIM_FIELD(double, controller.retraction_force)},
       {{"controller.flight_extension_fall_speed", Number, "m/s",
-        "a flying leg reaches for the ground once the body falls faster than this (0: the thesis's, from the apex)",
+        "the flying leg reaches for the ground once the body falls faster than this, and a leg that lands "
+        "still reaching stands where it landed (0: the thesis's reach from the apex)",
         non_negative(), closed(0, 10)},
        kBipedLegs, HOPSIM_FIELD(double, controller.flight_extension_fall_speed)},
       {{"controller.flight_force_limit", Number, "N", "cap on a flying leg's extension force", positive(), kForce},
