@@ -96,9 +96,9 @@ TEST(ShippedStudies, EveryShippedStudyLoads) {
   }
   // The four thesis studies, the eight speed studies, the eight push studies
   // and the 3D bound's over its roll stiffness and over its speed term about
-  // x, and the 24 blind-terrain studies (a step, a slope and rough ground for
-  // each robot and gait).
-  EXPECT_EQ(count, 46u);
+  // x, the 24 blind-terrain studies (a step, a slope and rough ground for
+  // each robot and gait), and the biped's on the stairs.
+  EXPECT_EQ(count, 47u);
 }
 
 // Each robot and gait: thesis and tracking mode, from rest to each mode's top
