@@ -61,7 +61,7 @@ double active_flight_slider_force(double body_vertical_velocity, double slider_p
 // is fully out stands on the length it landed at (held, from the stance's
 // first step), which rises with the slider up to the middle stop. At the
 // middle stop at once, the joint's limit would throw the short leg out to it
-// and the body with it (1.0 m/s up after a 10 cm step, README, Terrain).
+// and the body with it (2.6 m/s up on the stairs, README, Terrain).
 double landed_stance_stop(std::optional<double> held, double slider_position, double lower_stop,
                           double middle_stop);
 
