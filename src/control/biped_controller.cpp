@@ -69,7 +69,7 @@ ControllerOutput BipedController::update(const Estimate& e) {
   // The target is -theta_active each step (the reference negated its own
   // previous target in state 1, flipping it every step).
   LegCommand& rest = output.command.legs[resting];
-  rest.slider_lower_stop = slider.lower_stop;
+  rest.slider_lower_stop = slider.lower_stop - slider.resting_retraction;
   rest.slider_force = gains.retraction_force;
   const double mirrored = -a.hip_angle[kAxisY];
   trace.legs[resting].hip_angle_desired[kAxisY] = mirrored;

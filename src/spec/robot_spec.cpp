@@ -96,6 +96,11 @@ const std::vector<RobotKey>& robot_schema() {
        kAlternatingLegs, HOPSIM_FIELD(double, slider.middle_stop)},
       {{"slider.upper_stop", Number, "m", "slider joint's upper stop; r of eq. 2.2 is leg.length plus this",
         any_finite(), kStop}, kAll, HOPSIM_FIELD(double, slider.upper_stop)},
+      {{"slider.resting_retraction", Number, "m",
+        "the resting leg retracts this far past slider.lower_stop, so its foot clears a riser the standing leg "
+        "stands before (0: the thesis's lower stop)",
+        non_negative(), closed(0, 1)},
+       kBipedLegs, HOPSIM_FIELD(double, slider.resting_retraction)},
       {{"slider.color", Vector, "", "slider colour, red green blue", closed(0, 1), {}, {}, 3}, kAll,
        HOPSIM_FIELD(Vec3, slider.color)},
       {{"controller.ks", Number, "N/m", "thrust spring constant (eq. 2.5)", non_negative(), closed(0, 1e6)}, kAll,

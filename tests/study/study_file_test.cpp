@@ -98,7 +98,7 @@ TEST(ShippedStudies, EveryShippedStudyLoads) {
   // and the 3D bound's over its roll stiffness and over its speed term about
   // x, the 24 blind-terrain studies (a step, a slope and rough ground for
   // each robot and gait), and the biped's on the stairs.
-  EXPECT_EQ(count, 47u);
+  EXPECT_EQ(count, 48u);
 }
 
 // Each robot and gait: thesis and tracking mode, from rest to each mode's top

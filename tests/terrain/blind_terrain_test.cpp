@@ -141,6 +141,19 @@ TEST(BlindTerrain, TheBipedClimbsTheStairsWithALateReachAndALongerRetraction) {
   EXPECT_GE(falls({{"slider.lower_stop", "-0.05"}}), 18);
   EXPECT_GE(falls({}), 45);
 }
+// The same with the resting leg retracted 5 cm further still
+// (slider.resting_retraction 0.05, an option): standing 4-8 cm before a
+// riser, the resting foot, 10-11 cm above the stance ground, struck the
+// tread above as it swung by. At 0.9 m/s, where two steps span a tread
+// (README, Terrain), 100 runs: 4 fell with it, 14 without (1.0 m/s, 400
+// runs: 46 and 73). Bands: about two standard deviations either side.
+TEST(BlindTerrain, TheBipedsRestingFootClearsTheTreadAboveWhenRetractedFurther) {
+  std::vector<Override> both = kLateReach;
+  both.push_back({"slider.lower_stop", "-0.05"});
+  std::vector<Override> all_three = both;
+  all_three.push_back({"slider.resting_retraction", "0.05"});
+  expect_fewer_falls({"biped.toml", "", 0.9}, all_three, both, "stairs_10cm.toml", 100, 8, 7);
+}
 TEST(BlindTerrain, Quadruped3DPace) { expect_blind({"quadruped3d.toml", "pace", 1.0}, {10, 1, 20, 0, 10}); }
 // A side pair of the pace that lands one foot first on the step vaults over
 // that foot, whose slider the thesis's thrust holds at its upper stop, and

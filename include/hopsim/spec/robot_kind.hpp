@@ -24,7 +24,8 @@ enum class KeyGroup : unsigned {
   VirtualLegs = 1u << 3,      // the quadruped's virtual-leg laws: flight force cap, roll speed gain, yaw servo,
                               // pitch torque limit
   BipedLegs = 1u << 4,        // the biped's own: planned footholds that change the stance push, the flight
-                              // leg's late reach (flight_extension_fall_speed)
+                              // leg's late reach (flight_extension_fall_speed), the resting leg's
+                              // retraction (slider.resting_retraction)
 };
 using KeyGroups = unsigned;  // a set of KeyGroup bits
 constexpr KeyGroups operator|(KeyGroup a, KeyGroup b) { return static_cast<unsigned>(a) | static_cast<unsigned>(b); }

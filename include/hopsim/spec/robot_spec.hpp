@@ -37,6 +37,7 @@ struct SliderSpec {
   double lower_stop = 0;  // m, joint position (positive = longer leg)
   double middle_stop = 0; // m, biped/quadruped: lower stop while the active leg stands
   double upper_stop = 0;  // m
+  double resting_retraction = 0;  // m, biped: the resting leg's stop lies this far below lower_stop
   Vec3 color = Vec3::Zero();  // rgb 0..1
 };
 

@@ -59,6 +59,26 @@ TEST(BipedController, ALateReachKeepsTheFootUpAndStandsAShortLegWhereItLanded) {
   EXPECT_DOUBLE_EQ(late.update(landed).command.legs[0].slider_lower_stop, late_spec.slider.middle_stop);
 }
 
+TEST(BipedController, ARestingRetractionLowersOnlyTheRestingLegsStop) {
+  // slider.resting_retraction (0 in the file: the resting leg at the thesis's lower stop).
+  const RobotSpec thesis_spec = test::shipped_robot("biped.toml");
+  const RobotSpec retracted_spec = test::shipped_robot("biped.toml", {{"slider.resting_retraction", "0.05"}});
+  BipedController thesis(thesis_spec, MotionCommand{}), retracted(retracted_spec, MotionCommand{});
+  Estimate flying;  // both feet up: leg 1 is the active one, leg 2 rests
+  flying.leg_count = 2;
+  const double lower = thesis_spec.slider.lower_stop;
+  const ControllerOutput thesis_flight = thesis.update(flying), retracted_flight = retracted.update(flying);
+  EXPECT_DOUBLE_EQ(thesis_flight.command.legs[1].slider_lower_stop, lower);
+  EXPECT_DOUBLE_EQ(retracted_flight.command.legs[1].slider_lower_stop, lower - 0.05);
+  EXPECT_DOUBLE_EQ(retracted_flight.command.legs[0].slider_lower_stop, lower);  // the flying leg keeps the file's
+  EXPECT_DOUBLE_EQ(retracted_flight.command.legs[1].slider_force, retracted_spec.controller.retraction_force);
+  Estimate standing = flying;  // leg 1 stands: its stop is the middle one, the resting leg's the deeper one
+  standing.legs[0].phase = Phase::Ground;
+  const ControllerOutput stance = retracted.update(standing);
+  EXPECT_DOUBLE_EQ(stance.command.legs[0].slider_lower_stop, retracted_spec.slider.middle_stop);
+  EXPECT_DOUBLE_EQ(stance.command.legs[1].slider_lower_stop, lower - 0.05);
+}
+
 TEST(BipedController, WithAdaptToGroundALowLiftoffMakesTheNextStancePushHarder) {
   // controller.adapt_to_ground (control/ground_adaptation.hpp): the liftoff speed servo.
   const RobotSpec thesis_spec = test::shipped_robot("biped.toml");
