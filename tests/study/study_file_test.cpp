@@ -97,7 +97,7 @@ TEST(ShippedStudies, EveryShippedStudyLoads) {
   // The four thesis studies, the eight speed studies, the eight push studies
   // and the 3D bound's over its roll stiffness and over its speed term about
   // x, the 24 blind-terrain studies (a step, a slope and rough ground for
-  // each robot and gait), and the biped's on the stairs.
+  // each robot and gait), and the biped's two on the stairs (by its options, and by speed).
   EXPECT_EQ(count, 48u);
 }
 

@@ -142,8 +142,8 @@ TEST(BlindTerrain, TheBipedClimbsTheStairsWithALateReachAndALongerRetraction) {
   EXPECT_GE(falls({}), 45);
 }
 // The same with the resting leg retracted 5 cm further still
-// (slider.resting_retraction 0.05, an option): standing 4-8 cm before a
-// riser, the resting foot, 10-11 cm above the stance ground, struck the
+// (slider.resting_retraction 0.05, an option): standing 4-7 cm before a
+// riser, the resting foot, about 10 cm above the stance's ground, struck the
 // tread above as it swung by. At 0.9 m/s, where two steps span a tread
 // (README, Terrain), 100 runs: 4 fell with it, 14 without (1.0 m/s, 400
 // runs: 46 and 73). Bands: about two standard deviations either side.
